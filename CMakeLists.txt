@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.20)
+project(bendlab VERSION 0.1.0 LANGUAGES CXX)
+
+# ---------------------------------------------------------------------------
+# Build type and language
+# ---------------------------------------------------------------------------
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Jet code at -O0 is ~100x slower than at -O3 (../shared/TOOLCHAIN.md): Release unless asked otherwise.
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BENDLAB_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BENDLAB_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(BENDLAB_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
+option(BENDLAB_USE_CCACHE "Use ccache when it is installed" ON)
+
+if(BENDLAB_USE_CCACHE)
+  find_program(BENDLAB_CCACHE ccache)
+  if(BENDLAB_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${BENDLAB_CCACHE})
+  endif()
+endif()
+
+if(BENDLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------------------
+# Dependencies (all Debian packages; scripts/setup installs them)
+# ---------------------------------------------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)              # Jets (header-only part) now; solvers later
+find_package(OpenMP REQUIRED)
+find_package(tinyobjloader REQUIRED)      # OBJ reading
+find_package(nlohmann_json 3 REQUIRED)    # --json output of the tool
+find_package(CLI11 REQUIRED)              # command-line parsing of the tool
+
+# Headers are included as <bendlab/...>: the build tree exposes src/ under that name.
+set(BENDLAB_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${BENDLAB_INCLUDE_ROOT})
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src ${BENDLAB_INCLUDE_ROOT}/bendlab SYMBOLIC)
+
+# Common compile settings of every bendlab target.
+add_library(bendlab_options INTERFACE)
+target_include_directories(bendlab_options INTERFACE $<BUILD_INTERFACE:${BENDLAB_INCLUDE_ROOT}>)
+target_compile_options(bendlab_options INTERFACE -Wall -Wextra -Wno-unused-parameter)
+target_link_libraries(bendlab_options INTERFACE Eigen3::Eigen)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+add_subdirectory(examples)
+
+if(BENDLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BENDLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+add_executable(bendlab
+  bendlab/main.cpp
+  bendlab/material_options.cpp
+  bendlab/models_command.cpp
+  bendlab/energy_command.cpp
+  bendlab/check_derivatives_command.cpp
+  bendlab/calibrate_command.cpp
+  bendlab/roll_demo_command.cpp
+)
+target_link_libraries(bendlab PRIVATE bendlab_energies CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,61 @@
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/energies/core/objective.hpp>
+#include <bendlab/energies/registry.hpp>
+#include <bendlab/mesh/obj_io.hpp>
+#include <bendlab/mesh/topology.hpp>
+
+#include "commands.hpp"
+
+namespace bendlab::app {
+
+namespace {
+struct EnergyOptions {
+  std::string model, rest, mesh;
+  MaterialOptions material;
+  bool json = false;
+};
+}  // namespace
+
+Command add_energy_command(CLI::App& app) {
+  auto* command = app.add_subcommand(
+      "energy", "energy (J) and gradient norm (J/m) of one model on a deformed mesh, relative to a rest mesh");
+  auto o = std::make_shared<EnergyOptions>();
+  command->add_option("--model", o->model, "model id (see `bendlab models`)")->required();
+  command->add_option("--rest", o->rest, "rest-state mesh (OBJ, metres)")->required()->check(CLI::ExistingFile);
+  command->add_option("--mesh", o->mesh, "deformed mesh (OBJ, same connectivity)")->required()->check(CLI::ExistingFile);
+  o->material.add_to(*command);
+  command->add_flag("--json", o->json, "print JSON");
+  return {command, [o] {
+            const ModelInfo& model = find_model(o->model);
+            const Material material = o->material.resolve();
+            const TriangleMesh rest = read_obj(o->rest);
+            const TriangleMesh deformed = read_obj(o->mesh);
+            if (deformed.num_vertices() != rest.num_vertices() || deformed.F != rest.F)
+              throw MeshError(detail::concat("--mesh ", o->mesh, " (", deformed.num_vertices(), " vertices, ",
+                                             deformed.num_faces(), " faces) does not have the connectivity of --rest ",
+                                             o->rest, " (", rest.num_vertices(), " vertices, ", rest.num_faces(),
+                                             " faces): the same faces in the same order are required"));
+            const MeshTopology topology = build_topology(rest.F, rest.num_vertices());
+            Objective objective(rest.num_vertices());
+            objective.add_term(model.make(ModelContext{rest, topology, material}));
+            Eigen::VectorXd g;
+            const double energy = objective.gradient(as_dof_vector(deformed.V), g);
+            if (o->json) {
+              std::cout << nlohmann::json{{"model", model.id}, {"energy_J", energy}, {"gradient_norm_J_per_m", g.norm()},
+                                          {"vertices", rest.num_vertices()}, {"faces", rest.num_faces()}}
+                               .dump(2)
+                        << "\n";
+            } else {
+              std::cout.precision(10);
+              std::cout << "model " << model.id << ": energy " << energy << " J, |gradient| " << g.norm()
+                        << " J/m (" << rest.num_vertices() << " vertices, " << rest.num_faces() << " faces)\n";
+            }
+            return 0;
+          }};
+}
+
+}  // namespace bendlab::app

@@ -1,0 +1,80 @@
+#include <bendlab/energies/calibration.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/mesh/generators.hpp>
+#include <bendlab/mesh/topology.hpp>
+
+namespace bendlab {
+
+Positions roll_onto_cylinder(const Positions& flat, double radius, double bend_direction) {
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw ParameterError(detail::concat("roll_onto_cylinder: radius = ", radius, " must be finite and > 0 (m)"));
+  const Eigen::RowVector3d centroid = flat.colwise().mean();
+  const Eigen::RowVector3d d(std::cos(bend_direction), std::sin(bend_direction), 0.0);
+  const Eigen::RowVector3d axis(-d[1], d[0], 0.0);
+  const Eigen::RowVector3d up(0.0, 0.0, 1.0);
+  Positions rolled(flat.rows(), 3);
+  for (int i = 0; i < flat.rows(); ++i) {
+    const Eigen::RowVector3d p = flat.row(i) - centroid;
+    const double s = p.dot(d);
+    const double t = p.dot(axis);
+    rolled.row(i) = centroid + t * axis + radius * std::sin(s / radius) * d + radius * (1.0 - std::cos(s / radius)) * up;
+  }
+  return rolled;
+}
+
+CylinderCalibration cylinder_calibration(const ModelInfo& model, const TriangleMesh& flat,
+                                         const Material& material, double radius, double bend_direction) {
+  const MeshTopology topology = build_topology(flat.F, flat.num_vertices());
+  const std::unique_ptr<TermBase> term = model.make(ModelContext{flat, topology, material});
+  double area = 0.0;
+  for (int f = 0; f < flat.num_faces(); ++f) {
+    const Eigen::Vector3d u = (flat.V.row(flat.F(f, 1)) - flat.V.row(flat.F(f, 0))).transpose();
+    const Eigen::Vector3d v = (flat.V.row(flat.F(f, 2)) - flat.V.row(flat.F(f, 0))).transpose();
+    area += 0.5 * u.cross(v).norm();
+  }
+  CylinderCalibration c;
+  c.energy = term->value(as_dof_vector(roll_onto_cylinder(flat.V, radius, bend_direction)));
+  c.kirchhoff_energy = 0.5 * material.bending_stiffness() / (radius * radius) * area;
+  c.ratio = c.energy / c.kirchhoff_energy;
+  return c;
+}
+
+TriangleMesh calibration_sheet(const std::string& pattern, int n) {
+  if (pattern == "equilateral") return make_equilateral_sheet(1.0, 1.0, 1.0 / n);
+  return make_rectangle(1.0, 1.0, n, n, pattern_from_string(pattern), 0.25, /*seed=*/7);
+}
+
+std::string cylinder_calibration_table(const ModelInfo& model, const Material& material,
+                                       const std::vector<int>& resolutions) {
+  BENDLAB_REQUIRE(resolutions.size() >= 2 && resolutions.back() == 2 * resolutions[resolutions.size() - 2],
+                  "the last two resolutions must double for the extrapolation");
+  constexpr double kRadius = 0.5;
+  std::string out = "| pattern | bend direction |";
+  for (int n : resolutions) out += " n = " + std::to_string(n) + " |";
+  out += " extrapolated |\n|---|---|";
+  for (std::size_t i = 0; i <= resolutions.size(); ++i) out += "---|";
+  out += "\n";
+  char cell[64];
+  for (const char* pattern : {"regular", "alternating", "criss-cross", "jittered", "equilateral"})
+    for (int degrees : {0, 45, 90}) {
+      out += std::string("| ") + pattern + " | " + std::to_string(degrees) + "° |";
+      std::vector<double> ratios;
+      for (int n : resolutions) {
+        ratios.push_back(cylinder_calibration(model, calibration_sheet(pattern, n), material, kRadius,
+                                              degrees * std::numbers::pi / 180.0)
+                             .ratio);
+        std::snprintf(cell, sizeof cell, " %.4f |", ratios.back());
+        out += cell;
+      }
+      std::snprintf(cell, sizeof cell, " **%.3f** |\n", 2.0 * ratios.back() - ratios[ratios.size() - 2]);
+      out += cell;
+    }
+  return out;
+}
+
+}  // namespace bendlab

@@ -1,0 +1,45 @@
+#pragma once
+/// \file
+/// Calibration of bending models on the rolled cylinder: a flat sheet rolled isometrically onto a cylinder of
+/// radius R has Kirchhoff energy (D/2)(1/R²)·Area (../shared/MODELS.md §0.1); the ratio of a model's energy to it
+/// says how well the model's constants are calibrated on that triangulation and bending direction.
+
+#include <string>
+#include <vector>
+
+#include <bendlab/energies/core/material.hpp>
+#include <bendlab/energies/registry.hpp>
+#include <bendlab/mesh/triangle_mesh.hpp>
+
+namespace bendlab {
+
+/// Rolls a flat sheet (all z = 0) isometrically onto a cylinder of radius R (m) that curves the sheet along the
+/// in-plane direction d = (cos ψ, sin ψ, 0), ψ = `bend_direction` in radians (the cylinder axis is d rotated by
+/// +90° in the plane). Distances along d are kept as arc lengths about the sheet's centroid; the sheet bends
+/// towards +z. Returns the rolled positions (#V by 3).
+Positions roll_onto_cylinder(const Positions& flat, double radius, double bend_direction);
+
+/// One measurement of the cylinder calibration.
+struct CylinderCalibration {
+  double energy = 0.0;            ///< the model's energy on the rolled sheet, J
+  double kirchhoff_energy = 0.0;  ///< (D/2)(1/R²)·(rest area), J
+  double ratio = 0.0;             ///< energy / kirchhoff_energy
+};
+
+/// The bending model `model` on the flat mesh `flat`, rolled onto radius R along direction ψ.
+CylinderCalibration cylinder_calibration(const ModelInfo& model, const TriangleMesh& flat,
+                                         const Material& material, double radius, double bend_direction);
+
+/// A flat unit square (1 m × 1 m) sheet of the named pattern ("regular", "alternating", "criss-cross",
+/// "jittered", "equilateral") at resolution n: n×n cells, or equilateral edge length 1/n.
+TriangleMesh calibration_sheet(const std::string& pattern, int n);
+
+/// The calibration table of a bending model as Markdown: for each pattern and bending direction
+/// (0°, 45°, 90° from the x axis), the ratio at each resolution in `resolutions` on the unit square rolled onto
+/// R = 0.5 m, and its Richardson extrapolation to zero mesh size. The boundary strip, where hinges are missing,
+/// makes the ratio converge at first order in the mesh size, so the extrapolation assumes order 1:
+/// r∞ ≈ 2 r(2n) − r(n) from the last two resolutions (which must double).
+std::string cylinder_calibration_table(const ModelInfo& model, const Material& material,
+                                       const std::vector<int>& resolutions);
+
+}  // namespace bendlab

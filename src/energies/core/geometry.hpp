@@ -1,0 +1,96 @@
+#pragma once
+/// \file
+/// Shared geometry of all energies, templated on the scalar type (double, Jet, nested Jet), written once:
+/// vector algebra without Eigen reductions (see scalar.hpp for why), the signed dihedral angle of a hinge,
+/// triangle areas, cotangents and rest frames. Units: lengths in metres, angles in radians.
+
+#include <numbers>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
+
+#include <bendlab/energies/core/scalar.hpp>
+
+namespace bendlab {
+
+template <class T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+
+template <class T>
+T dot(const Vec3<T>& a, const Vec3<T>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+template <class T>
+Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
+  return Vec3<T>(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
+}
+
+template <class T>
+T squared_norm(const Vec3<T>& a) {
+  return dot(a, a);
+}
+
+template <class T>
+T norm(const Vec3<T>& a) {
+  return sqrt(squared_norm(a));
+}
+
+/// Signed dihedral (turning) angle θ ∈ (−π, π] of the hinge given by its edge vector e = x1 − x0 and the apex
+/// vectors a = x2 − x0, b = x3 − x0 (stencil and orientation: mesh/topology.hpp, Hinge).
+///
+/// θ = atan2((N0 × N1)·ê, N0·N1) with the unnormalised normals N0 = e × a of face (x0, x1, x2) and
+/// N1 = b × e of face (x1, x0, x3). θ = 0 for a flat hinge, θ > 0 for a fold away from the side the normals
+/// point to (a convex edge of a closed mesh with outward normals). atan2 rather than acos: acos is unsigned and
+/// its derivative is infinite at θ = 0, the rest state of flat cloth (../shared/MODELS.md §0.2).
+/// Undefined (NaN) only when a triangle is degenerate (N0 = 0 or N1 = 0) or e = 0.
+template <class T>
+T hinge_angle(const Vec3<T>& e, const Vec3<T>& a, const Vec3<T>& b) {
+  const Vec3<T> n0 = cross(e, a);
+  const Vec3<T> n1 = cross(b, e);
+  const T sin_part = dot(cross(n0, n1), e) / norm(e);  // |N0||N1| sin θ
+  const T cos_part = dot(n0, n1);                      // |N0||N1| cos θ
+  return atan2(sin_part, cos_part);
+}
+
+/// The hinge angle of four vertex positions (x0, x1 the edge; x2, x3 the apexes).
+template <class T>
+T hinge_angle(const Vec3<T>& x0, const Vec3<T>& x1, const Vec3<T>& x2, const Vec3<T>& x3) {
+  return hinge_angle<T>(x1 - x0, x2 - x0, x3 - x0);
+}
+
+/// An angle difference wrapped into (−π, π]. The shift is a constant, so derivatives pass through unchanged;
+/// this keeps (θ − θ̄)² continuous when a fold crosses the atan2 branch at ±π.
+template <class T>
+T wrap_angle(const T& angle) {
+  constexpr double kPi = std::numbers::pi;
+  const double v = value_of(angle);
+  if (v > kPi) return angle - 2.0 * kPi;
+  if (v <= -kPi) return angle + 2.0 * kPi;
+  return angle;
+}
+
+/// Area of the triangle spanned by edge vectors u = x1 − x0 and v = x2 − x0.
+template <class T>
+T triangle_area(const Vec3<T>& u, const Vec3<T>& v) {
+  return 0.5 * norm(cross(u, v));
+}
+
+/// Cotangent of the angle between vectors u and v, cot = (u·v)/|u × v|, without trigonometric calls.
+template <class T>
+T cotangent(const Vec3<T>& u, const Vec3<T>& v) {
+  return dot(u, v) / norm(cross(u, v));
+}
+
+/// The 2×2 matrix Dm of a triangle's edge vectors u = X1 − X0, v = X2 − X0 in an orthonormal frame of its own
+/// plane (first axis along u): the rest "material" coordinates of a constant-strain triangle. det Dm = 2·area > 0.
+inline Eigen::Matrix2d triangle_frame_coordinates(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  const Eigen::Vector3d t1 = u.normalized();
+  const Eigen::Vector3d n = u.cross(v);
+  const Eigen::Vector3d t2 = n.cross(u).normalized();
+  Eigen::Matrix2d dm;
+  dm << t1.dot(u), t1.dot(v), t2.dot(u), t2.dot(v);
+  return dm;
+}
+
+}  // namespace bendlab

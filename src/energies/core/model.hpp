@@ -1,0 +1,30 @@
+#pragma once
+/// \file
+/// What a model factory receives, and the stencil lists shared by models of the same stencil kind.
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <bendlab/energies/core/material.hpp>
+#include <bendlab/energies/core/term.hpp>
+#include <bendlab/mesh/topology.hpp>
+#include <bendlab/mesh/triangle_mesh.hpp>
+
+namespace bendlab {
+
+/// Everything a model needs to build its term: the rest mesh (its positions are the rest state), its topology
+/// and the material.
+struct ModelContext {
+  const TriangleMesh& rest;
+  const MeshTopology& topology;
+  const Material& material;
+};
+
+/// One stencil per interior edge: (v0, v1, v2, v3) as in Hinge (edge v0–v1, apexes v2, v3).
+std::vector<std::array<int, 4>> hinge_stencils(const MeshTopology& topology);
+
+/// One stencil per face: its three vertices in face order.
+std::vector<std::array<int, 3>> face_stencils(const TriangleMesh& mesh);
+
+}  // namespace bendlab

@@ -1,0 +1,91 @@
+#include <bendlab/energies/core/objective.hpp>
+
+#include <algorithm>
+
+#include <bendlab/common/error.hpp>
+
+namespace bendlab {
+
+Objective::Objective(int num_vertices) : num_vertices_(num_vertices) {
+  BENDLAB_REQUIRE(num_vertices >= 0, "num_vertices = ", num_vertices, " must be >= 0");
+}
+
+TermBase& Objective::add_term(std::unique_ptr<TermBase> term) {
+  BENDLAB_REQUIRE(term != nullptr, "term must not be null");
+  const ElementList list = term->elements();
+  for (int e = 0; e < list.num_elements; ++e)
+    for (int k = 0; k < list.stencil_size; ++k)
+      BENDLAB_REQUIRE(list.element(e)[k] >= 0 && list.element(e)[k] < num_vertices_, "term `", term->name(),
+                      "` element ", e, " uses vertex ", list.element(e)[k], " but the objective has ",
+                      num_vertices_, " vertices");
+  terms_.push_back(std::move(term));
+  pattern_.reset();
+  return *terms_.back();
+}
+
+void Objective::check_size(const Eigen::VectorXd& x) const {
+  BENDLAB_REQUIRE(x.size() == num_dofs(), "DOF vector has ", x.size(), " entries, the objective needs ",
+                  num_dofs(), " (3 per vertex)");
+}
+
+double Objective::value(const Eigen::VectorXd& x) const {
+  check_size(x);
+  double sum = 0.0;
+  for (const auto& term : terms_) sum += term->value(x);
+  return sum;
+}
+
+std::vector<double> Objective::term_values(const Eigen::VectorXd& x) const {
+  check_size(x);
+  std::vector<double> values;
+  for (const auto& term : terms_) values.push_back(term->value(x));
+  return values;
+}
+
+double Objective::energy_magnitude(const Eigen::VectorXd& x) const {
+  check_size(x);
+  double sum = 0.0;
+  for (const auto& term : terms_) sum += term->element_values(x).cwiseAbs().sum();
+  return sum;
+}
+
+double Objective::gradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) const {
+  check_size(x);
+  g.setZero(num_dofs());
+  double sum = 0.0;
+  for (const auto& term : terms_) sum += term->add_gradient(x, g);
+  return sum;
+}
+
+const HessianPattern& Objective::pattern() const {
+  if (!pattern_) {
+    std::vector<ElementList> lists;
+    for (const auto& term : terms_) lists.push_back(term->elements());
+    pattern_ = std::make_unique<HessianPattern>(num_vertices_, lists);
+    for (const auto& term : terms_) term->bind(*pattern_);
+  }
+  return *pattern_;
+}
+
+double Objective::hessian(const Eigen::VectorXd& x, Eigen::VectorXd& g, Eigen::SparseMatrix<double>& h,
+                          const HessianOptions& options) const {
+  check_size(x);
+  const Eigen::SparseMatrix<double>& structure = pattern().matrix();
+  const bool same_structure = h.rows() == structure.rows() && h.cols() == structure.cols() &&
+                              h.nonZeros() == structure.nonZeros() && h.isCompressed() &&
+                              std::equal(structure.outerIndexPtr(), structure.outerIndexPtr() + structure.cols() + 1,
+                                         h.outerIndexPtr()) &&
+                              std::equal(structure.innerIndexPtr(),
+                                         structure.innerIndexPtr() + structure.nonZeros(), h.innerIndexPtr());
+  if (same_structure) {
+    std::fill(h.valuePtr(), h.valuePtr() + h.nonZeros(), 0.0);
+  } else {
+    h = structure;
+  }
+  g.setZero(num_dofs());
+  double sum = 0.0;
+  for (const auto& term : terms_) sum += term->add_hessian(x, g, h, options);
+  return sum;
+}
+
+}  // namespace bendlab

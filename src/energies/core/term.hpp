@@ -1,0 +1,207 @@
+#pragma once
+/// \file
+/// A Term is one energy type applied to a list of elements: `Term<E>` holds the stencils, the per-element `Rest`
+/// data and the parameters, and evaluates value, gradient and Hessian over all of them — in parallel over the
+/// elements of one colour, colours in a fixed order (coloring.hpp), so results do not depend on the thread count.
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/energies/core/coloring.hpp>
+#include <bendlab/energies/core/element_energy.hpp>
+#include <bendlab/energies/core/element_list.hpp>
+#include <bendlab/energies/core/hessian_pattern.hpp>
+
+namespace bendlab {
+
+/// What a Hessian evaluation should do beyond the plain second derivative.
+struct HessianOptions {
+  /// Project each element's Hessian (in its reduced variables) to the nearest PSD matrix, so that the assembled
+  /// Hessian is PSD and Newton steps are descent directions on non-convex energies. Default off: the exact
+  /// Hessian, as stability checks and derivative tests need.
+  bool project_psd = false;
+};
+
+/// The type-erased interface of a term, through which an Objective sums terms of different energy types.
+class TermBase {
+ public:
+  virtual ~TermBase() = default;
+
+  /// The term's name as shown in logs (by default the model id).
+  virtual const std::string& name() const = 0;
+  /// The element stencils.
+  virtual ElementList elements() const = 0;
+  /// Energy (J) of every element at the DOF vector x (3·#V, metres).
+  virtual Eigen::VectorXd element_values(const Eigen::VectorXd& x) const = 0;
+  /// Total energy (J) at x. May be +inf (an infeasible state, e.g. a barrier); throws NumericalError on NaN.
+  virtual double value(const Eigen::VectorXd& x) const = 0;
+  /// Adds the gradient (J/m) at x to g; returns the energy. Throws NumericalError on NaN, naming the element.
+  virtual double add_gradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) const = 0;
+  /// Adds gradient and Hessian (J/m²) at x to g and to the values of h, whose structure must be the pattern the
+  /// term was bound to (`bind`). Returns the energy.
+  virtual double add_hessian(const Eigen::VectorXd& x, Eigen::VectorXd& g, Eigen::SparseMatrix<double>& h,
+                             const HessianOptions& options) const = 0;
+  /// Records where each element's Hessian blocks live in `pattern` (called by Objective when it builds one).
+  virtual void bind(const HessianPattern& pattern) = 0;
+};
+
+/// Energy E applied to a list of elements.
+template <ElementEnergy E>
+class Term final : public TermBase {
+ public:
+  using Traits = ElementTraits<E>;
+  static constexpr int kN = Traits::kNumVertices;
+  using Stencil = std::array<int, kN>;
+  using Rest = typename E::Rest;
+  using Params = typename E::Params;
+
+  /// Builds the term over `stencils` (vertex indices into `rest_positions`, a 3·#V DOF vector of the rest state,
+  /// metres) with parameters `params`; computes every element's Rest. Throws MeshError naming the element when an
+  /// index is out of range or `E::make_rest` rejects the rest element.
+  Term(std::string name, std::vector<Stencil> stencils, const Eigen::VectorXd& rest_positions, Params params)
+      : name_(std::move(name)), stencils_(std::move(stencils)), params_(std::move(params)) {
+    const int num_vertices = static_cast<int>(rest_positions.size() / 3);
+    rests_.reserve(stencils_.size());
+    for (std::size_t e = 0; e < stencils_.size(); ++e) {
+      for (int k = 0; k < kN; ++k)
+        if (stencils_[e][k] < 0 || stencils_[e][k] >= num_vertices)
+          throw MeshError(detail::concat(name_, ": element ", e, " refers to vertex ", stencils_[e][k],
+                                         ", valid indices are 0..", num_vertices - 1));
+      try {
+        rests_.push_back(E::make_rest(gather(rest_positions, static_cast<int>(e)), params_));
+      } catch (const Error& error) {
+        throw MeshError(detail::concat(name_, ": element ", e, " (vertices ", describe(static_cast<int>(e)),
+                                       "): ", error.what()));
+      }
+    }
+    colors_ = color_elements(elements(), num_vertices);
+  }
+
+  const std::string& name() const override { return name_; }
+  const Params& params() const { return params_; }
+  const std::vector<Stencil>& stencils() const { return stencils_; }
+  const std::vector<Rest>& rests() const { return rests_; }
+  int num_elements() const { return static_cast<int>(stencils_.size()); }
+
+  ElementList elements() const override {
+    return ElementList{stencils_.empty() ? nullptr : stencils_.front().data(), num_elements(), kN};
+  }
+
+  Eigen::VectorXd element_values(const Eigen::VectorXd& x) const override {
+    Eigen::VectorXd values(num_elements());
+#pragma omp parallel for schedule(static)
+    for (int e = 0; e < num_elements(); ++e)
+      values[e] = ElementEvaluator<E>::value(gather(x, e), rests_[e], params_);
+    return values;
+  }
+
+  double value(const Eigen::VectorXd& x) const override { return checked_sum(element_values(x)); }
+
+  double add_gradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) const override {
+    Eigen::VectorXd values(num_elements());
+    for (const std::vector<int>& color : colors_) {
+      const int n = static_cast<int>(color.size());
+#pragma omp parallel for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        const int e = color[i];
+        typename Traits::DofVector ge;
+        values[e] = ElementEvaluator<E>::gradient(gather(x, e), rests_[e], params_, ge);
+        if (std::isfinite(values[e]) && !ge.allFinite()) values[e] = kNaN;  // reported by checked_sum
+        scatter(ge, e, g);
+      }
+    }
+    return checked_sum(values);
+  }
+
+  double add_hessian(const Eigen::VectorXd& x, Eigen::VectorXd& g, Eigen::SparseMatrix<double>& h,
+                     const HessianOptions& options) const override {
+    BENDLAB_REQUIRE(slots_.size() == stencils_.size() * kN * kN,
+                    "term `", name_, "` was not bound to a Hessian pattern (Objective::hessian does this)");
+    double* hv = h.valuePtr();
+    Eigen::VectorXd values(num_elements());
+    for (const std::vector<int>& color : colors_) {
+      const int n = static_cast<int>(color.size());
+#pragma omp parallel for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        const int e = color[i];
+        typename Traits::DofVector ge;
+        typename Traits::DofMatrix he;
+        values[e] = ElementEvaluator<E>::hessian(gather(x, e), rests_[e], params_, ge, he, options.project_psd);
+        if (std::isfinite(values[e]) && !(ge.allFinite() && he.allFinite())) values[e] = kNaN;
+        scatter(ge, e, g);
+        const int* slot = &slots_[static_cast<std::size_t>(e) * kN * kN];
+        for (int b = 0; b < kN; ++b) {
+          const int stride = strides_[static_cast<std::size_t>(e) * kN + b];
+          for (int a = 0; a < kN; ++a) {
+            double* block = hv + slot[b * kN + a];
+            for (int c = 0; c < 3; ++c)
+              for (int r = 0; r < 3; ++r) block[c * stride + r] += he(3 * a + r, 3 * b + c);
+          }
+        }
+      }
+    }
+    return checked_sum(values);
+  }
+
+  void bind(const HessianPattern& pattern) override {
+    slots_.resize(stencils_.size() * kN * kN);
+    strides_.resize(stencils_.size() * kN);
+    for (std::size_t e = 0; e < stencils_.size(); ++e)
+      for (int b = 0; b < kN; ++b) {
+        strides_[e * kN + b] = pattern.column_stride(stencils_[e][b]);
+        for (int a = 0; a < kN; ++a)
+          slots_[(e * kN + b) * kN + a] = pattern.block_offset(stencils_[e][a], stencils_[e][b]);
+      }
+  }
+
+  /// The stencil DOFs of element e gathered from the global DOF vector x.
+  typename Traits::DofVector gather(const Eigen::VectorXd& x, int e) const {
+    typename Traits::DofVector q;
+    for (int k = 0; k < kN; ++k) q.template segment<3>(3 * k) = x.template segment<3>(3 * stencils_[e][k]);
+    return q;
+  }
+
+ private:
+  void scatter(const typename Traits::DofVector& ge, int e, Eigen::VectorXd& g) const {
+    for (int k = 0; k < kN; ++k) g.template segment<3>(3 * stencils_[e][k]) += ge.template segment<3>(3 * k);
+  }
+
+  std::string describe(int e) const {
+    std::string s;
+    for (int k = 0; k < kN; ++k) s += (k ? ", " : "") + std::to_string(stencils_[e][k]);
+    return s;
+  }
+
+  // Sums element energies in element order (deterministic); NaN names its first element.
+  double checked_sum(const Eigen::VectorXd& values) const {
+    double sum = 0.0;
+    for (int e = 0; e < values.size(); ++e) {
+      if (std::isnan(values[e]))
+        throw NumericalError(detail::concat(name_, ": energy or derivative of element ", e, " (vertices ", describe(e),
+                                            ") is NaN; check the positions of these vertices for NaN/Inf or a "
+                                            "degenerate (zero-area) triangle"));
+      sum += values[e];
+    }
+    return sum;
+  }
+
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+  std::string name_;
+  std::vector<Stencil> stencils_;
+  std::vector<Rest> rests_;
+  Params params_;
+  std::vector<std::vector<int>> colors_;
+  std::vector<int> slots_;    // per element, per (b, a): block_offset(v_a, v_b)
+  std::vector<int> strides_;  // per element, per b: column_stride(v_b)
+};
+
+}  // namespace bendlab

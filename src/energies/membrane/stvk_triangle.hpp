@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// StVK constant-strain triangle membrane (plane stress) — model id `stvk`.
+///
+/// \f[ W = h\,\bar A\,\big[\tfrac{\lambda}{2}(\operatorname{tr} G)^2 + \mu \operatorname{tr}(G^2)\big],\qquad
+///     G = \tfrac12(F^\top F - I_2),\qquad F = [x_1 - x_0,\ x_2 - x_0]\,D_m^{-1} \f]
+/// with the plane-stress constants λ = Eν/(1−ν²), μ = E/(2(1+ν)) (Pa), thickness h (m), rest area Ā (m²),
+/// D_m the rest edge vectors in a 2-D frame of the rest triangle. W in J.
+/// Stencil: one triangle (x0, x1, x2), DOF order (x0, y0, z0, x1, …). Differentiated through F (6 variables).
+/// Sign convention: the force on the vertices is −∇W.
+/// Weaknesses: not a barrier — the energy stays bounded as a triangle collapses or inverts, and StVK softens
+/// under strong compression (G → −½I costs less than moderate compression).
+/// Reference: e.g. Bonet & Wood, Nonlinear Continuum Mechanics for FEA (St. Venant–Kirchhoff material).
+
+#include <bendlab/energies/core/geometry.hpp>
+#include <bendlab/energies/core/model.hpp>
+#include <bendlab/energies/core/variables.hpp>
+
+namespace bendlab {
+
+struct StVKTriangle {
+  using Variables = DeformationGradient;
+
+  struct Params {
+    double lambda;     ///< plane-stress Lamé λ, Pa
+    double mu;         ///< shear modulus μ, Pa
+    double thickness;  ///< h, m
+    static Params from(const Material& m) { return {m.lame_lambda(), m.lame_mu(), m.thickness}; }
+  };
+
+  struct Rest {
+    Eigen::Matrix2d dm_inverse;  ///< inverse of the rest edge vectors in the rest triangle's frame, 1/m
+    double area;                 ///< Ā, m²
+  };
+
+  static Rest make_rest(const Eigen::Matrix<double, 9, 1>& x, const Params&);
+
+  template <class T>
+  static T energy(const Eigen::Matrix<T, 6, 1>& f, const Rest& rest, const Params& p) {
+    const Vec3<T> f1 = f.template head<3>();
+    const Vec3<T> f2 = f.template tail<3>();
+    const T g11 = 0.5 * (dot(f1, f1) - 1.0);
+    const T g22 = 0.5 * (dot(f2, f2) - 1.0);
+    const T g12 = 0.5 * dot(f1, f2);
+    const T trace = g11 + g22;
+    const T trace_of_square = g11 * g11 + g22 * g22 + 2.0 * (g12 * g12);
+    return (p.thickness * rest.area) * (0.5 * p.lambda * (trace * trace) + p.mu * trace_of_square);
+  }
+};
+
+extern template class Term<StVKTriangle>;
+
+/// The `stvk` term over all faces of the context's rest mesh.
+std::unique_ptr<TermBase> make_stvk_term(const ModelContext& context);
+
+}  // namespace bendlab

@@ -1,0 +1,9 @@
+add_library(bendlab_mesh
+  topology.cpp
+  validate.cpp
+  generators.cpp
+  obj_io.cpp
+  vtk_writer.cpp
+)
+target_link_libraries(bendlab_mesh PUBLIC bendlab_options)
+target_link_libraries(bendlab_mesh PRIVATE tinyobjloader::tinyobjloader_double)

@@ -1,0 +1,15 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One Catch2 binary per source layer keeps the binary count (and link time) low; ctest sees every TEST_CASE.
+# Test files mirror the source tree: tests/mesh/topology.cpp tests src/mesh/topology.hpp, and so on.
+function(bendlab_add_test_binary name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain bendlab_options)
+  # The tests are run from their source directory so that data files are found by relative path.
+  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                       PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endfunction()
+
+add_subdirectory(mesh)
+add_subdirectory(energies)

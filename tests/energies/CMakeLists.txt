@@ -1,0 +1,10 @@
+bendlab_add_test_binary(test_energies
+  core/derivative_check.cpp
+  core/geometry.cpp
+  core/objective.cpp
+  membrane/stvk_triangle.cpp
+  bending/discrete_shells.cpp
+  external/gravity.cpp
+)
+target_link_libraries(test_energies PRIVATE bendlab_energies)
+target_include_directories(test_energies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,84 @@
+#include <bendlab/energies/membrane/stvk_triangle.hpp>
+
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "test_support.hpp"
+
+using namespace bendlab;
+
+namespace {
+Material cloth() {
+  Material m;
+  m.youngs_modulus = 2.0e6;
+  m.poisson_ratio = 0.3;
+  m.thickness = 5e-4;
+  return m;
+}
+// A generic rest triangle (not in a coordinate plane, no special angles), edge lengths ~1 cm.
+Eigen::VectorXd rest_triangle() {
+  Eigen::VectorXd x(9);
+  x << 0.001, 0.002, -0.001, 0.011, 0.003, 0.002, 0.004, 0.012, 0.001;
+  return x;
+}
+}  // namespace
+
+TEST_CASE("stvk: derivatives pass the Taylor tests", "[energies][membrane]") {
+  const auto params = StVKTriangle::Params::from(cloth());
+  const Eigen::VectorXd rest = rest_triangle();
+  const Objective objective = test::single_element_objective<StVKTriangle>(rest, params);
+  std::mt19937 rng(1);
+  SECTION("generic stretched and sheared states") {
+    for (int trial = 0; trial < 5; ++trial) test::require_derivatives_pass(objective, test::perturbed(rest, 3e-3, rng));
+  }
+  SECTION("at rest (zero energy, zero gradient)") { test::require_derivatives_pass(objective, rest); }
+  SECTION("inverted triangle") {
+    Eigen::VectorXd inverted = rest;
+    inverted.segment<3>(6) = rest.segment<3>(0) - 0.5 * (rest.segment<3>(6) - rest.segment<3>(0));
+    test::require_derivatives_pass(objective, inverted);
+  }
+}
+
+TEST_CASE("stvk: rigid-motion invariance", "[energies][membrane]") {
+  const Objective objective =
+      test::single_element_objective<StVKTriangle>(rest_triangle(), StVKTriangle::Params::from(cloth()));
+  std::mt19937 rng(2);
+  test::require_rigid_motion_invariance(objective, test::perturbed(rest_triangle(), 3e-3, rng), rng);
+  // At rest G is zero up to the round-off of F = Ds·Dm⁻¹ (≈ 1e-15 relative), so W ≤ hĀμ·(1e-14)².
+  const auto p = StVKTriangle::Params::from(cloth());
+  CHECK(objective.value(rest_triangle()) <= p.thickness * 1e-4 * p.mu * 1e-28);
+}
+
+TEST_CASE("stvk: uniaxial and equibiaxial stretch match the continuum energy", "[energies][membrane]") {
+  // Analytic: stretching the rest triangle by s along one in-plane direction gives G = diag((s²−1)/2, 0), so
+  // W = h·Ā·(λ/2 + μ)·((s²−1)/2)²; equibiaxial stretch gives G = ((s²−1)/2) I and W = h·Ā·(2λ + 2μ)·((s²−1)/2)².
+  const Material m = cloth();
+  const auto params = StVKTriangle::Params::from(m);
+  Eigen::VectorXd rest(9);
+  rest << 0, 0, 0, 0.02, 0, 0, 0.005, 0.015, 0;
+  const double area = 0.5 * 0.02 * 0.015;
+  const Objective objective = test::single_element_objective<StVKTriangle>(rest, params);
+  for (double s : {0.9, 1.01, 1.2}) {
+    const double g = 0.5 * (s * s - 1.0);
+    Eigen::VectorXd uniaxial = rest, biaxial = rest;
+    for (int v = 0; v < 3; ++v) {
+      uniaxial[3 * v] *= s;
+      biaxial[3 * v] *= s;
+      biaxial[3 * v + 1] *= s;
+    }
+    // Relative 1e-12: both sides are short closed-form expressions in double.
+    CHECK(objective.value(uniaxial) ==
+          Approx(m.thickness * area * (0.5 * m.lame_lambda() + m.lame_mu()) * g * g).epsilon(1e-12));
+    CHECK(objective.value(biaxial) ==
+          Approx(m.thickness * area * (2.0 * m.lame_lambda() + 2.0 * m.lame_mu()) * g * g).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("stvk: a degenerate rest triangle is rejected with its index", "[energies][membrane]") {
+  Eigen::VectorXd rest(9);
+  rest << 0, 0, 0, 1, 0, 0, 2, 0, 0;  // collinear
+  using Catch::Matchers::Contains;
+  REQUIRE_THROWS_WITH(test::single_element_objective<StVKTriangle>(rest, StVKTriangle::Params::from(cloth())),
+                      Contains("element 0") && Contains("degenerate"));
+}

@@ -1,0 +1,8 @@
+bendlab_add_test_binary(test_mesh
+  topology.cpp
+  validate.cpp
+  generators.cpp
+  obj_io.cpp
+  vtk_writer.cpp
+)
+target_link_libraries(test_mesh PRIVATE bendlab_mesh)
