@@ -13,3 +13,4 @@ endfunction()
 
 add_subdirectory(mesh)
 add_subdirectory(energies)
+add_subdirectory(solvers)

@@ -1,6 +1,6 @@
 bendlab_add_test_binary(test_energies
   core/derivative_check.cpp
-  core/geometry.cpp
+  ../common/geometry.cpp
   core/objective.cpp
   membrane/stvk_triangle.cpp
   bending/discrete_shells.cpp

@@ -16,7 +16,7 @@
 /// refinement); θ is undefined for a degenerate current triangle; a hinge folded through ±π wraps (θ − θ̄ is
 /// taken in (−π, π]).
 
-#include <bendlab/energies/core/geometry.hpp>
+#include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
 #include <bendlab/energies/core/variables.hpp>
 

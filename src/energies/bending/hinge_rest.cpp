@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include <bendlab/common/error.hpp>
-#include <bendlab/energies/core/geometry.hpp>
+#include <bendlab/common/geometry.hpp>
 
 namespace bendlab {
 

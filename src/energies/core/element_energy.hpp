@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
-#include <bendlab/energies/core/scalar.hpp>
+#include <bendlab/common/scalar.hpp>
 #include <bendlab/energies/core/variables.hpp>
 
 namespace bendlab {

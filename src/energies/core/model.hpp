@@ -8,17 +8,21 @@
 
 #include <bendlab/energies/core/material.hpp>
 #include <bendlab/energies/core/term.hpp>
+#include <bendlab/mesh/generators.hpp>
 #include <bendlab/mesh/topology.hpp>
 #include <bendlab/mesh/triangle_mesh.hpp>
 
 namespace bendlab {
 
-/// Everything a model needs to build its term: the rest mesh (its positions are the rest state), its topology
-/// and the material.
+/// Everything a model needs to build its term: the rest mesh (its positions are the rest state), its topology,
+/// the material and, for the grid (thread) models only, the structured quad-grid view of the mesh.
 struct ModelContext {
   const TriangleMesh& rest;
   const MeshTopology& topology;
   const Material& material;
+  /// The quad grid of a rectangle mesh (mesh/generators.hpp, quad_grid_view); null when the mesh has none.
+  /// Grid models throw ParameterError when it is null.
+  const QuadGrid* grid = nullptr;
 };
 
 /// One stencil per interior edge: (v0, v1, v2, v3) as in Hinge (edge v0–v1, apexes v2, v3).

@@ -12,7 +12,7 @@
 /// under strong compression (G → −½I costs less than moderate compression).
 /// Reference: e.g. Bonet & Wood, Nonlinear Continuum Mechanics for FEA (St. Venant–Kirchhoff material).
 
-#include <bendlab/energies/core/geometry.hpp>
+#include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
 #include <bendlab/energies/core/variables.hpp>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Shared geometry of all energies, templated on the scalar type (double, Jet, nested Jet), written once:
+/// Shared geometry of all energies and discrete operators, templated on the scalar type (double, Jet, nested Jet), written once:
 /// vector algebra without Eigen reductions (see scalar.hpp for why), the signed dihedral angle of a hinge,
 /// triangle areas, cotangents and rest frames. Units: lengths in metres, angles in radians.
 
@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
-#include <bendlab/energies/core/scalar.hpp>
+#include <bendlab/common/scalar.hpp>
 
 namespace bendlab {
 

@@ -1,4 +1,4 @@
-#include <bendlab/energies/core/geometry.hpp>
+#include <bendlab/common/geometry.hpp>
 
 #include <numbers>
 #include <random>

@@ -1,0 +1,1 @@
+# Solvers (issue 3) are added here.

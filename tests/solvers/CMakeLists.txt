@@ -1,0 +1,1 @@
+# Solver tests (issue 3) are added here.
