@@ -6,5 +6,7 @@ add_executable(bendlab
   bendlab/check_derivatives_command.cpp
   bendlab/calibrate_command.cpp
   bendlab/roll_demo_command.cpp
+  bendlab/robustness_command.cpp
+  bendlab/curvature_command.cpp
 )
 target_link_libraries(bendlab PRIVATE bendlab_energies CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@ add_library(bendlab_energies
   external/gravity.cpp
   calibration.cpp
   model_check.cpp
+  robustness.cpp
   registry.cpp
 )
 target_link_libraries(bendlab_energies PUBLIC bendlab_mesh bendlab_options OpenMP::OpenMP_CXX)

@@ -4,6 +4,7 @@ add_library(bendlab_mesh
   generators.cpp
   obj_io.cpp
   vtk_writer.cpp
+  curvature.cpp
 )
 target_link_libraries(bendlab_mesh PUBLIC bendlab_options)
 target_link_libraries(bendlab_mesh PRIVATE tinyobjloader::tinyobjloader_double)

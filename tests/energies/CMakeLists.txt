@@ -5,6 +5,7 @@ bendlab_add_test_binary(test_energies
   membrane/stvk_triangle.cpp
   bending/discrete_shells.cpp
   external/gravity.cpp
+  robustness.cpp
 )
 target_link_libraries(test_energies PRIVATE bendlab_energies)
 target_include_directories(test_energies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

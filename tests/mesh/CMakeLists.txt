@@ -4,5 +4,6 @@ bendlab_add_test_binary(test_mesh
   generators.cpp
   obj_io.cpp
   vtk_writer.cpp
+  curvature.cpp
 )
 target_link_libraries(test_mesh PRIVATE bendlab_mesh)

@@ -42,9 +42,12 @@ struct DerivativeCheckOptions {
   double slope_tolerance = 0.25;
   /// Minimum span of the fitted steps, in decades, for the h² tests (gradient, Hessian via gradient). Default 4.
   double min_decades = 4.0;
-  /// Minimum span for the h³ energy test. Default 3: its remainder (h/L)³·E meets the double-precision floor
-  /// 100·ε·E near h/L ≈ 3e-5, so from h = 0.1·L about 3.5 decades exist above it.
-  double min_decades_third_order = 3.0;
+  /// Minimum span for the h³ energy test. Default 1: its remainder ~(h/L)³·E' meets the double-precision floor
+  /// 100·ε·Σ|E_e| early whenever the energy is large compared with its variation (a hinge folded near π: ~1.5
+  /// decades), so only one decade (5 steps) is guaranteed to exist. That still separates a correct Hessian
+  /// (slope 3) from a wrong one (slope 2: a factor 10 per decade); the Hessian is verified over ≥ 4 decades by
+  /// the gradient remainder rg as well.
+  double min_decades_third_order = 1.0;
   /// Coordinates compared by central differences (all when the objective has no more DOFs than this, otherwise
   /// this many chosen at random).
   int max_central_difference_coordinates = 60;

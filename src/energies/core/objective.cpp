@@ -1,6 +1,7 @@
 #include <bendlab/energies/core/objective.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 #include <bendlab/common/error.hpp>
 
@@ -26,6 +27,13 @@ TermBase& Objective::add_term(std::unique_ptr<TermBase> term) {
 void Objective::check_size(const Eigen::VectorXd& x) const {
   BENDLAB_REQUIRE(x.size() == num_dofs(), "DOF vector has ", x.size(), " entries, the objective needs ",
                   num_dofs(), " (3 per vertex)");
+  // A NaN/Inf position is bad input, not an infeasible state: it is refused here, naming the vertex, instead of
+  // surfacing later as an element energy of +inf (which line searches read as "step back") or NaN.
+  if (!x.allFinite())
+    for (int i = 0; i < x.size(); ++i)
+      if (!std::isfinite(x[i]))
+        throw NumericalError(detail::concat("position of vertex ", i / 3, " has a non-finite coordinate (",
+                                            "xyz"[i % 3], " = ", x[i], "); every coordinate must be finite"));
 }
 
 double Objective::value(const Eigen::VectorXd& x) const {

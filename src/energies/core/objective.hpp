@@ -27,7 +27,8 @@ class Objective {
   int num_dofs() const { return 3 * num_vertices_; }
   const std::vector<std::unique_ptr<TermBase>>& terms() const { return terms_; }
 
-  /// E(x) in J. x must have num_dofs() entries.
+  /// E(x) in J. x must have num_dofs() finite entries: every evaluation throws PreconditionError for a wrong size
+  /// and NumericalError, naming the vertex, for a NaN/Inf coordinate.
   double value(const Eigen::VectorXd& x) const;
   /// Energy of each term at x, in the order the terms were added.
   std::vector<double> term_values(const Eigen::VectorXd& x) const;

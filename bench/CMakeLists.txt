@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+
+# Per-element value / gradient / Hessian / PSD costs of each energy and of each core strategy, against
+# hand-derived references written here only, as the yardstick (issue: performance).
+add_executable(bench_elements element_derivatives.cpp)
+target_link_libraries(bench_elements PRIVATE bendlab_energies benchmark::benchmark_main)
+
+# Assembly of value + gradient + Hessian on sheets of 10k, 100k, 1M faces, 1 and 2 threads.
+add_executable(bench_assembly assembly.cpp)
+target_link_libraries(bench_assembly PRIVATE bendlab_energies benchmark::benchmark_main)
