@@ -1,8 +1,10 @@
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include <bendlab/common/error.hpp>
+#include <bendlab/energies/calibration.hpp>
 #include <bendlab/energies/model_check.hpp>
 #include <bendlab/energies/registry.hpp>
 #include <bendlab/mesh/obj_io.hpp>
@@ -53,10 +55,17 @@ Command add_check_derivatives_command(CLI::App& app) {
             }
             const Material material = o->material.resolve();
             const TriangleMesh rest = o->mesh.empty() ? derivative_check_sheet() : read_obj(o->mesh);
+            // The default sheet is a rectangle with a quad grid (for the grid models); an OBJ mesh has none.
+            const std::optional<QuadGrid> grid =
+                o->mesh.empty() ? std::optional<QuadGrid>(derivative_check_grid()) : std::nullopt;
             bool all_passed = true;
             nlohmann::json out = nlohmann::json::array();
             for (const ModelInfo* m : models) {
-              const DerivativeCheckReport r = check_model_derivatives(*m, rest, material, o->seed);
+              if (o->all && !grid && needs_quad_grid(*m)) {  // --all on an OBJ mesh: say so, do not abort
+                if (!o->json) std::printf("%-8s SKIP  needs a structured quad grid; --mesh has none\n", m->id.c_str());
+                continue;
+              }
+              const DerivativeCheckReport r = check_model_derivatives(*m, rest, material, o->seed, grid ? &*grid : nullptr);
               all_passed = all_passed && r.passed;
               if (o->json) {
                 out.push_back({{"model", m->id}, {"passed", r.passed}, {"energy_J", r.energy},

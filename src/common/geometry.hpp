@@ -70,6 +70,27 @@ T wrap_angle(const T& angle) {
   return angle;
 }
 
+/// φ², the squared turning angle φ ∈ [0, π) between consecutive segments a = x0 − x− and b = x+ − x0 of a
+/// polyline (φ = 0 when straight), smooth everywhere except at a full fold-back (φ = π) and a zero-length segment.
+/// φ = atan2(|a × b|, a·b) itself has a NaN derivative at the straight state (the norm of a zero vector), which
+/// is the rest state of a thread; instead, with t = tan(φ/2) = |a × b|/(|a||b| + a·b) and s = t², which is
+/// smooth, φ² = 4 s g(s)² with g(s) = atan(√s)/√s, an analytic function of s: its Taylor series
+/// 1 − s/3 + s²/5 − … below s = 1e-3 (truncated after s⁵: relative error < s⁶/13 ≈ 1e-19), atan(√s)/√s above.
+/// Shared by the thread models EWS96 and EB00 (energies/bending/).
+template <class T>
+T turning_angle_squared(const Vec3<T>& a, const Vec3<T>& b) {
+  using std::atan;
+  const T s = squared_norm(cross(a, b)) / square(norm(a) * norm(b) + dot(a, b));
+  T g;
+  if (value_of(s) < 1e-3) {
+    g = 1.0 - s * (1.0 / 3.0 - s * (1.0 / 5.0 - s * (1.0 / 7.0 - s * (1.0 / 9.0 - s * (1.0 / 11.0)))));
+  } else {
+    const T u = sqrt(s);
+    g = atan(u) / u;
+  }
+  return 4.0 * s * square(g);
+}
+
 /// Area of the triangle spanned by edge vectors u = x1 − x0 and v = x2 − x0.
 template <class T>
 T triangle_area(const Vec3<T>& u, const Vec3<T>& v) {

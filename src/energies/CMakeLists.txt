@@ -9,6 +9,14 @@ add_library(bendlab_energies
   core/objective.cpp
   bending/hinge_rest.cpp
   bending/discrete_shells.cpp
+  bending/baraff_witkin.cpp
+  bending/volino.cpp
+  bending/quadratic_bending.cpp
+  bending/thread_rest.cpp
+  bending/breen.cpp
+  bending/eberhardt.cpp
+  bending/eischen_bigliani.cpp
+  bending/choi_ko.cpp
   membrane/stvk_triangle.cpp
   external/gravity.cpp
   calibration.cpp

@@ -28,9 +28,10 @@ Positions roll_onto_cylinder(const Positions& flat, double radius, double bend_d
 }
 
 CylinderCalibration cylinder_calibration(const ModelInfo& model, const TriangleMesh& flat,
-                                         const Material& material, double radius, double bend_direction) {
+                                         const Material& material, double radius, double bend_direction,
+                                         const QuadGrid* grid) {
   const MeshTopology topology = build_topology(flat.F, flat.num_vertices());
-  const std::unique_ptr<TermBase> term = model.make(ModelContext{flat, topology, material});
+  const std::unique_ptr<TermBase> term = model.make(ModelContext{flat, topology, material, grid});
   double area = 0.0;
   for (int f = 0; f < flat.num_faces(); ++f) {
     const Eigen::Vector3d u = (flat.V.row(flat.F(f, 1)) - flat.V.row(flat.F(f, 0))).transpose();
@@ -49,6 +50,22 @@ TriangleMesh calibration_sheet(const std::string& pattern, int n) {
   return make_rectangle(1.0, 1.0, n, n, pattern_from_string(pattern), 0.25, /*seed=*/7);
 }
 
+std::optional<QuadGrid> calibration_grid(const std::string& pattern, int n) {
+  if (pattern == "equilateral") return std::nullopt;
+  return quad_grid_view(n, n);
+}
+
+bool needs_quad_grid(const ModelInfo& model) {
+  const TriangleMesh sheet = make_equilateral_sheet(1.0, 1.0, 0.5);
+  const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
+  try {
+    model.make(ModelContext{sheet, topology, Material{}});
+  } catch (const ParameterError&) {
+    return true;
+  }
+  return false;
+}
+
 std::string cylinder_calibration_table(const ModelInfo& model, const Material& material,
                                        const std::vector<int>& resolutions) {
   BENDLAB_REQUIRE(resolutions.size() >= 2 && resolutions.back() == 2 * resolutions[resolutions.size() - 2],
@@ -60,13 +77,22 @@ std::string cylinder_calibration_table(const ModelInfo& model, const Material& m
   for (std::size_t i = 0; i <= resolutions.size(); ++i) out += "---|";
   out += "\n";
   char cell[64];
-  for (const char* pattern : {"regular", "alternating", "criss-cross", "jittered", "equilateral"})
+  // (row label, pattern): grid models see only the grid, so their rows are the two kinds of grid.
+  const std::vector<std::pair<std::string, std::string>> rows =
+      needs_quad_grid(model) ? std::vector<std::pair<std::string, std::string>>{{"quad grid", "regular"},
+                                                                                {"jittered grid", "jittered"}}
+                             : std::vector<std::pair<std::string, std::string>>{
+                                   {"regular", "regular"},         {"alternating", "alternating"},
+                                   {"criss-cross", "criss-cross"}, {"jittered", "jittered"},
+                                   {"equilateral", "equilateral"}};
+  for (const auto& [label, pattern] : rows)
     for (int degrees : {0, 45, 90}) {
-      out += std::string("| ") + pattern + " | " + std::to_string(degrees) + "° |";
+      out += "| " + label + " | " + std::to_string(degrees) + "° |";
       std::vector<double> ratios;
       for (int n : resolutions) {
+        const std::optional<QuadGrid> grid = calibration_grid(pattern, n);
         ratios.push_back(cylinder_calibration(model, calibration_sheet(pattern, n), material, kRadius,
-                                              degrees * std::numbers::pi / 180.0)
+                                              degrees * std::numbers::pi / 180.0, grid ? &*grid : nullptr)
                              .ratio);
         std::snprintf(cell, sizeof cell, " %.4f |", ratios.back());
         out += cell;

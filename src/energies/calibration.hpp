@@ -4,11 +4,13 @@
 /// radius R has Kirchhoff energy (D/2)(1/R²)·Area (../shared/MODELS.md §0.1); the ratio of a model's energy to it
 /// says how well the model's constants are calibrated on that triangulation and bending direction.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <bendlab/energies/core/material.hpp>
 #include <bendlab/energies/registry.hpp>
+#include <bendlab/mesh/generators.hpp>
 #include <bendlab/mesh/triangle_mesh.hpp>
 
 namespace bendlab {
@@ -26,19 +28,30 @@ struct CylinderCalibration {
   double ratio = 0.0;             ///< energy / kirchhoff_energy
 };
 
-/// The bending model `model` on the flat mesh `flat`, rolled onto radius R along direction ψ.
+/// The bending model `model` on the flat mesh `flat`, rolled onto radius R along direction ψ. `grid` is the
+/// mesh's quad grid, which the grid (thread) models need (null: none; those models then throw ParameterError).
 CylinderCalibration cylinder_calibration(const ModelInfo& model, const TriangleMesh& flat,
-                                         const Material& material, double radius, double bend_direction);
+                                         const Material& material, double radius, double bend_direction,
+                                         const QuadGrid* grid = nullptr);
 
 /// A flat unit square (1 m × 1 m) sheet of the named pattern ("regular", "alternating", "criss-cross",
 /// "jittered", "equilateral") at resolution n: n×n cells, or equilateral edge length 1/n.
 TriangleMesh calibration_sheet(const std::string& pattern, int n);
+
+/// The quad grid of `calibration_sheet(pattern, n)`: quad_grid_view(n, n) for the rectangle patterns, none for
+/// "equilateral".
+std::optional<QuadGrid> calibration_grid(const std::string& pattern, int n);
+
+/// Whether the model needs a quad grid (a grid/thread model): it refuses to build on a mesh without one.
+bool needs_quad_grid(const ModelInfo& model);
 
 /// The calibration table of a bending model as Markdown: for each pattern and bending direction
 /// (0°, 45°, 90° from the x axis), the ratio at each resolution in `resolutions` on the unit square rolled onto
 /// R = 0.5 m, and its Richardson extrapolation to zero mesh size. The boundary strip, where hinges are missing,
 /// makes the ratio converge at first order in the mesh size, so the extrapolation assumes order 1:
 /// r∞ ≈ 2 r(2n) − r(n) from the last two resolutions (which must double).
+/// Rows: for hinge (and other mesh) models every pattern above; for grid models (needs_quad_grid) the
+/// triangulation is irrelevant, so the rows are "quad grid" (the regular rectangle's grid) and "jittered grid".
 std::string cylinder_calibration_table(const ModelInfo& model, const Material& material,
                                        const std::vector<int>& resolutions);
 

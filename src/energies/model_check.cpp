@@ -12,6 +12,8 @@ TriangleMesh derivative_check_sheet() {
   return make_rectangle(0.04, 0.03, 4, 3, TriangulationPattern::Jittered, 0.25, 1);
 }
 
+QuadGrid derivative_check_grid() { return quad_grid_view(4, 3); }
+
 Eigen::VectorXd derivative_check_state(const TriangleMesh& rest, unsigned seed) {
   double edge_sum = 0.0;
   for (int f = 0; f < rest.num_faces(); ++f)
@@ -30,10 +32,10 @@ Eigen::VectorXd derivative_check_state(const TriangleMesh& rest, unsigned seed) 
 }
 
 DerivativeCheckReport check_model_derivatives(const ModelInfo& model, const TriangleMesh& rest,
-                                              const Material& material, unsigned seed) {
+                                              const Material& material, unsigned seed, const QuadGrid* grid) {
   const MeshTopology topology = build_topology(rest.F, rest.num_vertices());
   Objective objective(rest.num_vertices());
-  objective.add_term(model.make(ModelContext{rest, topology, material}));
+  objective.add_term(model.make(ModelContext{rest, topology, material, grid}));
   DerivativeCheckOptions options;
   options.seed = seed;
   return check_derivatives(objective, derivative_check_state(rest, seed), options);

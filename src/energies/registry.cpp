@@ -1,7 +1,14 @@
 #include <bendlab/energies/registry.hpp>
 
 #include <bendlab/common/error.hpp>
+#include <bendlab/energies/bending/baraff_witkin.hpp>
+#include <bendlab/energies/bending/breen.hpp>
+#include <bendlab/energies/bending/choi_ko.hpp>
 #include <bendlab/energies/bending/discrete_shells.hpp>
+#include <bendlab/energies/bending/eberhardt.hpp>
+#include <bendlab/energies/bending/eischen_bigliani.hpp>
+#include <bendlab/energies/bending/quadratic_bending.hpp>
+#include <bendlab/energies/bending/volino.hpp>
 #include <bendlab/energies/external/gravity.hpp>
 #include <bendlab/energies/membrane/stvk_triangle.hpp>
 
@@ -25,6 +32,43 @@ const std::vector<ModelInfo>& model_registry() {
        "Grinspun, Hirani, Desbrun & Schroeder, Discrete Shells, SCA 2003",
        "D = E h^3/(12(1-nu^2)) [N m] (or given); k_B = D/6 (exact on equilateral meshes)",
        make_discrete_shells_term},
+      {"BW98", "Baraff-Witkin bend condition, quadratic in the dihedral angle", ModelKind::Bending,
+       "hinge (4 vertices)", "Baraff & Witkin, Large Steps in Cloth Simulation, SIGGRAPH 1998, sec. 4.3",
+       "D [N m]; E = k/2 (theta - theta_rest)^2 per hinge, k = 2D/sqrt(3) [J] (exact on equilateral meshes)",
+       make_baraff_witkin_term},
+      {"VCMT95", "Volino et al. dihedral circle curvature, smoothly capped", ModelKind::Bending, "hinge (4 vertices)",
+       "Volino, Courchesne & Magnenat-Thalmann, Versatile and Efficient Techniques for Simulating Cloth and Other "
+       "Deformable Objects, SIGGRAPH 1995 (reconstruction)",
+       "D [N m], thickness h [m]; kappa = tan(theta/2)/d, d = c min(h0, h1), c = 1/3; "
+       "kappa_max = 1/h [1/m] (tanh cap); k_v = 12 c^2 D [J] (exact on equilateral meshes)",
+       make_volino_term},
+      {"BWH+06", "Bergou et al. quadratic (isometric) bending, constant Hessian assembled once", ModelKind::Bending,
+       "hinge (4 vertices)",
+       "Bergou, Wardetzky, Harmon, Zorin & Grinspun, A Quadratic Bending Model for Inextensible Surfaces, SGP 2006",
+       "D [N m]; k = D/3 [J]; rest cotangent weights; flat rest state only", make_quadratic_bending_term},
+      {"BHW94", "Breen et al. thread bending, circle through three grid nodes, linear moment law",
+       ModelKind::Bending, "quad grid thread triple (3 nodes)",
+       "Breen, House & Wozny, Predicting the Drape of Woven Cloth Using Interacting Particles, SIGGRAPH 1994",
+       "D [N m]; U = D/2 l w kappa^2 per node and thread (l rest length, w strip width) [J]; needs a quad grid",
+       make_breen_term},
+      {"EWS96", "Eberhardt et al. thread bending, angle of consecutive grid edges (linear law)", ModelKind::Bending,
+       "quad grid thread triple (3 nodes)",
+       "Eberhardt, Weber & Strasser, A Fast, Flexible, Particle-System Model for Cloth Draping, IEEE CG&A 16(5), "
+       "1996",
+       "D [N m]; U = c/2 phi^2 per node and thread, c = D [J] (exact on square grids); needs a quad grid",
+       make_eberhardt_term},
+      {"EB00", "Eischen & Bigliani linear beam, angle of consecutive grid edges", ModelKind::Bending,
+       "quad grid thread triple (3 nodes)",
+       "Eischen & Bigliani, Continuum versus Particle Representations, in House & Breen (eds.), Cloth Modeling "
+       "and Animation, 2000",
+       "D [N m]; U = EI/2 phi^2/l per node and thread, EI = D w [N m^2] (w strip width); needs a quad grid",
+       make_eischen_bigliani_term},
+      {"CK02", "Choi & Ko flexion springs, buckled circular arc in compression, linear in tension",
+       ModelKind::Bending, "quad grid skip-one spring (2 nodes)",
+       "Choi & Ko, Stable but Responsive Cloth, SIGGRAPH 2002",
+       "D [N m], E [Pa], h [m]; k_b = D w/2 [J m], k_s = E h w/L [N/m] (w strip width, L rest length); kink at "
+       "d = L; needs a quad grid",
+       make_choi_ko_term},
       {"gravity", "gravity on lumped vertex masses", ModelKind::External, "triangle (3 vertices)",
        "-", "areal density rho_A [kg/m^2]; g = (0, 0, -9.81) m/s^2", make_gravity_term},
   };

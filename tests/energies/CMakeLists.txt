@@ -4,6 +4,13 @@ bendlab_add_test_binary(test_energies
   core/objective.cpp
   membrane/stvk_triangle.cpp
   bending/discrete_shells.cpp
+  bending/baraff_witkin.cpp
+  bending/volino.cpp
+  bending/quadratic_bending.cpp
+  bending/breen.cpp
+  bending/eberhardt.cpp
+  bending/eischen_bigliani.cpp
+  bending/choi_ko.cpp
   external/gravity.cpp
   robustness.cpp
 )

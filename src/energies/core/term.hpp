@@ -69,12 +69,9 @@ class Term final : public TermBase {
   Term(std::string name, std::vector<Stencil> stencils, const Eigen::VectorXd& rest_positions, Params params)
       : name_(std::move(name)), stencils_(std::move(stencils)), params_(std::move(params)) {
     const int num_vertices = static_cast<int>(rest_positions.size() / 3);
+    check_indices(num_vertices);
     rests_.reserve(stencils_.size());
     for (std::size_t e = 0; e < stencils_.size(); ++e) {
-      for (int k = 0; k < kN; ++k)
-        if (stencils_[e][k] < 0 || stencils_[e][k] >= num_vertices)
-          throw MeshError(detail::concat(name_, ": element ", e, " refers to vertex ", stencils_[e][k],
-                                         ", valid indices are 0..", num_vertices - 1));
       try {
         rests_.push_back(E::make_rest(gather(rest_positions, static_cast<int>(e)), params_));
       } catch (const Error& error) {
@@ -82,6 +79,18 @@ class Term final : public TermBase {
                                        "): ", error.what()));
       }
     }
+    colors_ = color_elements(elements(), num_vertices);
+  }
+
+  /// Builds the term from per-element rests computed by the caller, one per stencil, over `num_vertices`
+  /// vertices: for models whose rest data need more than the stencil's own rest positions (a grid thread's strip
+  /// width comes from the neighbouring threads; bending/thread_rest.hpp). Throws MeshError when an index is out
+  /// of range or the counts differ.
+  Term(std::string name, std::vector<Stencil> stencils, std::vector<Rest> rests, int num_vertices, Params params)
+      : name_(std::move(name)), stencils_(std::move(stencils)), rests_(std::move(rests)), params_(std::move(params)) {
+    if (rests_.size() != stencils_.size())
+      throw MeshError(detail::concat(name_, ": ", rests_.size(), " rests for ", stencils_.size(), " elements"));
+    check_indices(num_vertices);
     colors_ = color_elements(elements(), num_vertices);
   }
 
@@ -172,6 +181,15 @@ class Term final : public TermBase {
  private:
   void scatter(const typename Traits::DofVector& ge, int e, Eigen::VectorXd& g) const {
     for (int k = 0; k < kN; ++k) g.template segment<3>(3 * stencils_[e][k]) += ge.template segment<3>(3 * k);
+  }
+
+  // Throws MeshError naming the first element with a vertex index outside [0, num_vertices).
+  void check_indices(int num_vertices) const {
+    for (std::size_t e = 0; e < stencils_.size(); ++e)
+      for (int k = 0; k < kN; ++k)
+        if (stencils_[e][k] < 0 || stencils_[e][k] >= num_vertices)
+          throw MeshError(detail::concat(name_, ": element ", e, " refers to vertex ", stencils_[e][k],
+                                         ", valid indices are 0..", num_vertices - 1));
   }
 
   std::string describe(int e) const {
