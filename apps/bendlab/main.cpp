@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {add_models_command(app), add_energy_command(app),
                                          add_check_derivatives_command(app), add_calibrate_command(app),
                                          add_curvature_command(app),
-                                         add_roll_demo_command(app), add_robustness_command(app)};
+                                         add_roll_demo_command(app), add_robustness_command(app),
+                                         add_sheet_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,22 +9,15 @@
 #include <bendlab/energies/calibration.hpp>
 #include <bendlab/energies/registry.hpp>
 
+#include "bending/fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace bendlab;
+using test::hinge;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// The hinge of topology.hpp with edge (0,0,0)–(ℓ,0,0), apex x2 = (0.45ℓ, 0.9ℓ, 0) and apex x3 rotated about the
-// edge by α below the plane (a mountain fold by α); ℓ = 1 cm.
-Eigen::VectorXd hinge(double alpha) {
-  const double l = 0.01;
-  Eigen::VectorXd x(12);
-  x << 0, 0, 0, l, 0, 0, 0.45 * l, 0.9 * l, 0, 0.6 * l, -1.1 * l * std::cos(alpha), -1.1 * l * std::sin(alpha);
-  return x;
-}
 
 DiscreteShells::Params params() { return DiscreteShells::Params::from(Material{}); }
 
@@ -82,27 +75,9 @@ TEST_CASE("GH+03: one folded hinge has the closed-form energy", "[energies][bend
 }
 
 TEST_CASE("GH+03: cylinder calibration converges to the Kirchhoff energy", "[energies][bending]") {
-  // Equilateral sheets (1 m × 1 m, edge 1/n) rolled onto R = 0.5 m: the interior energy density is exactly
-  // calibrated (k_B = D/6, ../shared/MODELS.md §0.4), and the strip along the boundary, where edges have no
-  // hinge, is missing a share of the energy proportional to its width ℓ = 1/n. So the error must fall at first
-  // order: observed order log2(err(n)/err(2n)) = 1 up to the jagged cut of the rotated square (measured
-  // 0.89–1.04); we require [0.8, 1.2]. Richardson extrapolation with order 1 removes the boundary term and
-  // leaves the O(ℓ²) geometric error: within 2e-3 of 1 (measured ≤ 3e-4).
-  const ModelInfo& model = find_model("GH+03");
-  const Material material;
-  for (double direction : {0.0, kPi / 4.0, kPi / 2.0}) {
-    std::vector<double> ratios;
-    for (int n : {8, 16, 32, 64})
-      ratios.push_back(
-          cylinder_calibration(model, calibration_sheet("equilateral", n), material, 0.5, direction).ratio);
-    for (std::size_t i = 1; i < ratios.size(); ++i) {
-      const double order = std::log2(std::abs(1.0 - ratios[i - 1]) / std::abs(1.0 - ratios[i]));
-      INFO("direction " << direction << ", n = " << (8 << i) << ": ratio " << ratios[i] << ", order " << order);
-      CHECK(order >= 0.8);
-      CHECK(order <= 1.2);
-    }
-    CHECK(2.0 * ratios[3] - ratios[2] == Approx(1.0).margin(2e-3));
-  }
+  // k_B = D/6 is exact on the equilateral lattice (../shared/MODELS.md §0.4); the extrapolated ratio is within
+  // 2e-3 of 1 (measured ≤ 3e-4: the O(ℓ²) geometric error), the observed order is 1 (the boundary strip).
+  test::require_equilateral_calibration("GH+03", 2e-3);
 }
 
 TEST_CASE("GH+03: regular mesh rolled along x has ratio (n-1)/n exactly", "[energies][bending]") {

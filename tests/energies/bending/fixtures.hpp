@@ -1,7 +1,7 @@
 #pragma once
 // Shared fixtures of the bending-model tests: one hinge folded isometrically, one thread triple or flexion pair
 // with a prescribed turning angle, and the cylinder-calibration convergence check of a hinge model on the
-// equilateral lattice. (discrete_shells.cpp predates this file and keeps its own copy of `hinge`.)
+// equilateral lattice.
 
 #include <cmath>
 #include <numbers>

@@ -1,0 +1,92 @@
+#pragma once
+// Internal to the gradient back ends: E and g_f as functions of the free DOFs, with the bookkeeping that makes
+// every back end report the same summary — evaluation counts, the best (lowest finite energy) state seen, the
+// first NaN error, and the shared gradient stopping test.
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <string>
+
+#include <Eigen/Core>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/solvers/dof_map.hpp>
+#include <bendlab/solvers/energy_function.hpp>
+#include <bendlab/solvers/solver_options.hpp>
+#include <bendlab/solvers/solver_summary.hpp>
+
+namespace bendlab::detail {
+
+class FreeDofEvaluator {
+ public:
+  FreeDofEvaluator(const EnergyFunction& energy, const DofMap& dofs, const Eigen::VectorXd& x0,
+                   const SolverOptions& options, SolverSummary& summary)
+      : energy_(energy), dofs_(dofs), x_(x0), options_(options), summary_(summary) {}
+
+  /// E at the free DOFs xf (when `gradient` is not null, also writes g_f there). Returns +inf for an infeasible
+  /// state and NaN when the evaluation threw NumericalError (recorded in error()).
+  double evaluate(const double* xf, double* gradient) {
+    dofs_.scatter(Eigen::Map<const Eigen::VectorXd>(xf, dofs_.num_free()), x_);
+    double e;
+    try {
+      if (gradient) {
+        e = energy_.gradient(x_, g_);
+        ++summary_.gradient_evaluations;
+      } else {
+        e = energy_.value(x_);
+      }
+    } catch (const NumericalError& err) {
+      if (error_.empty()) error_ = err.what();
+      ++summary_.function_evaluations;
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    ++summary_.function_evaluations;
+    if (gradient) {
+      Eigen::Map<Eigen::VectorXd> gf(gradient, dofs_.num_free());
+      for (int i = 0; i < dofs_.num_free(); ++i) gf[i] = g_[dofs_.free_dofs()[i]];
+      if (std::isfinite(e) && gf.allFinite() && (!has_best_ || e < best_energy_)) {
+        has_best_ = true;
+        best_energy_ = e;
+        best_x_ = x_;
+        best_gradient_norm_ = gf.norm();
+      }
+    }
+    return e;
+  }
+
+  bool has_best() const { return has_best_; }
+  double best_energy() const { return best_energy_; }
+  double best_gradient_norm() const { return best_gradient_norm_; }
+  const Eigen::VectorXd& best_x() const { return best_x_; }
+  const std::string& error() const { return error_; }
+
+  /// Records one iteration (log line, callback) of a gradient back end.
+  void record(int iteration, double e, double gnorm, double step_length, double step_norm) {
+    IterationRecord r;
+    r.iteration = iteration;
+    r.energy = e;
+    r.gradient_norm = gnorm;
+    r.step_length = step_length;
+    r.step_norm = step_norm;
+    r.psd_fix = "-";
+    summary_.records.push_back(r);
+    if (options_.log) *options_.log << r.line() << "\n" << std::flush;
+    if (options_.callback) options_.callback(r);
+  }
+
+ private:
+  const EnergyFunction& energy_;
+  const DofMap& dofs_;
+  Eigen::VectorXd x_, g_;
+  const SolverOptions& options_;
+  SolverSummary& summary_;
+  bool has_best_ = false;
+  double best_energy_ = std::numeric_limits<double>::infinity();
+  double best_gradient_norm_ = 0.0;
+  Eigen::VectorXd best_x_;
+  std::string error_;
+};
+
+}  // namespace bendlab::detail

@@ -1,0 +1,55 @@
+#include <bendlab/solvers/energy_function.hpp>
+
+#include <cmath>
+
+#include <bendlab/common/error.hpp>
+
+namespace bendlab {
+
+LoadScaledFunction::LoadScaledFunction(const EnergyFunction& base, Eigen::VectorXd load, double load_factor)
+    : base_(base), load_(std::move(load)), lambda_(load_factor) {
+  BENDLAB_REQUIRE(load_.size() == base_.num_dofs(), "load has ", load_.size(), " entries, the function ",
+                  base_.num_dofs());
+}
+
+double LoadScaledFunction::value(const Eigen::VectorXd& x) const {
+  return base_.value(x) - lambda_ * load_.dot(x);
+}
+
+double LoadScaledFunction::gradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) const {
+  const double e = base_.gradient(x, g);
+  g -= lambda_ * load_;
+  return e - lambda_ * load_.dot(x);
+}
+
+double LoadScaledFunction::hessian(const Eigen::VectorXd& x, Eigen::VectorXd& g, Eigen::SparseMatrix<double>& h,
+                                   const HessianOptions& options) const {
+  const double e = base_.hessian(x, g, h, options);
+  g -= lambda_ * load_;
+  return e - lambda_ * load_.dot(x);
+}
+
+Eigen::VectorXd constant_load(const Objective& linear_objective, const Eigen::VectorXd& x) {
+  Eigen::VectorXd g0, g1;
+  linear_objective.gradient(x, g0);
+  linear_objective.gradient(x + Eigen::VectorXd::Ones(x.size()), g1);
+  if ((g1 - g0).norm() > 1e-10 * std::max(g0.norm(), 1e-300))
+    throw ParameterError("constant_load: the objective's gradient is not constant (a term is nonlinear in x), so "
+                         "it cannot be scaled as a dead load; use only linear terms such as gravity");
+  return -g0;
+}
+
+std::vector<int> diagonal_slots(const Eigen::SparseMatrix<double>& h) {
+  BENDLAB_REQUIRE(h.isCompressed(), "matrix must be compressed");
+  std::vector<int> slots(h.cols());
+  for (int j = 0; j < h.cols(); ++j) {
+    const int* begin = h.innerIndexPtr() + h.outerIndexPtr()[j];
+    const int* end = h.innerIndexPtr() + h.outerIndexPtr()[j + 1];
+    const int* it = std::lower_bound(begin, end, j);
+    BENDLAB_REQUIRE(it != end && *it == j, "diagonal entry (", j, ", ", j, ") is not in the sparsity pattern");
+    slots[j] = static_cast<int>(it - h.innerIndexPtr());
+  }
+  return slots;
+}
+
+}  // namespace bendlab

@@ -1,0 +1,133 @@
+#include <cmath>
+#include <filesystem>
+
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/solvers/frame_writer.hpp>
+#include <bendlab/solvers/time_integrator.hpp>
+
+#include "test_support.hpp"
+
+using namespace bendlab;
+
+namespace {
+// A 0.2 m square sheet (5 × 5 cells) pinned at the two corners of its y = 0 edge, released from horizontal.
+struct Swing {
+  test::SheetProblem p;
+  DofMap dofs;
+  Eigen::VectorXd mass;
+  Swing()
+      : p(make_rectangle(0.2, 0.2, 5, 5), Material{}), dofs(3 * p.mesh.num_vertices(), vertex_dofs({0, 5})),
+        mass(lumped_masses(p.mesh, p.material.areal_density)) {}
+  // ω_max = sqrt(λ_max(M⁻¹K)) on the free DOFs at the rest state: the explicit limit is h < 2/ω_max.
+  double omega_max() const {
+    Eigen::VectorXd g;
+    Eigen::SparseMatrix<double> h, hf;
+    p.total->hessian(p.rest(), g, h);
+    dofs.restrict_matrix(h, hf);
+    const Eigen::VectorXd m = dofs.restrict(mass).cwiseInverse().cwiseSqrt();
+    const Eigen::MatrixXd a = m.asDiagonal() * Eigen::MatrixXd(hf) * m.asDiagonal();
+    return std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues().maxCoeff());
+  }
+};
+}  // namespace
+
+TEST_CASE("lumped_masses: vertex masses sum to the sheet's mass", "[solvers]") {
+  const TriangleMesh mesh = make_rectangle(0.5, 0.2, 4, 3);
+  const Eigen::VectorXd m = lumped_masses(mesh, 0.3);
+  CHECK(m.sum() == Approx(3 * 0.3 * 0.5 * 0.2).epsilon(1e-12));  // ρ_A·area, three DOFs per vertex
+  CHECK_THROWS_WITH(lumped_masses(mesh, 0.0), Catch::Contains("areal_density"));
+}
+
+TEST_CASE("Backward Euler: an undamped swinging sheet loses total energy monotonically; BDF2 loses less",
+          "[solvers]") {
+  Swing swing;
+  const ObjectiveFunction f(*swing.p.total);
+  double be_loss = 0.0, bdf2_loss = 0.0;
+  for (IntegratorScheme scheme : {IntegratorScheme::BackwardEuler, IntegratorScheme::BDF2}) {
+    TimeIntegratorOptions o;
+    o.scheme = scheme;
+    o.time_step = 0.01;
+    TimeIntegrator integrator(f, swing.dofs, swing.mass, swing.p.rest(), Eigen::VectorXd::Zero(swing.mass.size()), o);
+    const double e0 = integrator.potential_energy() + integrator.kinetic_energy();
+    double previous = e0;
+    int increases = 0;
+    double lowest_z = 0.0;
+    for (int k = 0; k < 40; ++k) {
+      const SolverSummary s = integrator.step();
+      REQUIRE(s.converged());
+      const double total = integrator.potential_energy() + integrator.kinetic_energy();
+      // Backward Euler is dissipative step by step; allow round-off of the energy sum (1e-12 of the
+      // energy's scale, the weight m g L ≈ 0.08 J·m… here |E| ~ 1e-3 J) and Newton's tolerance.
+      if (scheme == IntegratorScheme::BackwardEuler && total > previous + 1e-10 * std::abs(e0) + 1e-12) ++increases;
+      previous = total;
+      lowest_z = std::min(lowest_z, integrator.positions().minCoeff());
+    }
+    CHECK(increases == 0);
+    CHECK(lowest_z < -0.1);  // it really swings down (the free edge is 0.2 m from the pins)
+    (scheme == IntegratorScheme::BackwardEuler ? be_loss : bdf2_loss) = e0 - previous;
+    CHECK(integrator.time() == Approx(0.4));
+  }
+  CHECK(be_loss > 0.0);
+  CHECK(bdf2_loss < be_loss);  // second order: less numerical dissipation
+}
+
+TEST_CASE("Symplectic Euler blows up above its stability limit; backward Euler stays bounded there",
+          "[solvers]") {
+  Swing swing;
+  const ObjectiveFunction f(*swing.p.total);
+  const double omega = swing.omega_max();
+  const double h_limit = 2.0 / omega;  // linear stability limit of symplectic Euler (leapfrog): h ω < 2
+  UNSCOPED_INFO("omega_max = " << omega << " rad/s, 2/omega_max = " << h_limit << " s");
+  auto run = [&](IntegratorScheme scheme, double h, int steps) {
+    TimeIntegratorOptions o;
+    o.scheme = scheme;
+    o.time_step = h;
+    TimeIntegrator integrator(f, swing.dofs, swing.mass, swing.p.rest(), Eigen::VectorXd::Zero(swing.mass.size()), o);
+    double worst = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      const SolverSummary s = integrator.step();
+      if (!s.usable) return std::numeric_limits<double>::infinity();
+      worst = std::max(worst, integrator.kinetic_energy());
+      if (!std::isfinite(worst) || worst > 1e6) return std::numeric_limits<double>::infinity();
+    }
+    return worst;
+  };
+  // The weight does work m g Δz ≤ 0.2·0.04·9.81·0.2 ≈ 0.016 J: a bounded run has kinetic energy below that.
+  const double bound = 0.02;
+  const int steps_explicit = static_cast<int>(0.05 / (0.5 * h_limit));
+  CHECK(run(IntegratorScheme::SymplecticEuler, 0.5 * h_limit, steps_explicit) < bound);
+  CHECK(run(IntegratorScheme::SymplecticEuler, 1.5 * h_limit, 200) == std::numeric_limits<double>::infinity());
+  CHECK(run(IntegratorScheme::BackwardEuler, 1.5 * h_limit, 200) < bound);
+}
+
+TEST_CASE("Rayleigh damping dissipates, and frames are written as frame_0000.obj …", "[solvers]") {
+  Swing swing;
+  const ObjectiveFunction f(*swing.p.total);
+  TimeIntegratorOptions o;
+  o.scheme = IntegratorScheme::BDF2;
+  o.rayleigh_mass = 2.0;
+  o.rayleigh_stiffness = 1e-3;
+  TimeIntegrator damped(f, swing.dofs, swing.mass, swing.p.rest(), Eigen::VectorXd::Zero(swing.mass.size()), o);
+  o.rayleigh_mass = o.rayleigh_stiffness = 0.0;
+  TimeIntegrator free(f, swing.dofs, swing.mass, swing.p.rest(), Eigen::VectorXd::Zero(swing.mass.size()), o);
+  const std::string dir = (std::filesystem::temp_directory_path() / "bendlab_test_frames").string();
+  std::filesystem::remove_all(dir);
+  const FrameWriter writer(dir, swing.p.mesh.F, true, true);
+  for (int k = 0; k < 20; ++k) {
+    REQUIRE(damped.step().converged());
+    REQUIRE(free.step().converged());
+    if (k < 3) writer.write(k, damped.positions(), damped.velocities());
+  }
+  const double e_damped = damped.potential_energy() + damped.kinetic_energy();
+  const double e_free = free.potential_energy() + free.kinetic_energy();
+  CHECK(e_damped < e_free);
+  CHECK(std::filesystem::exists(dir + "/frame_0000.obj"));
+  CHECK(std::filesystem::exists(dir + "/frame_0002.vtk"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/frame_0003.obj"));
+  o.time_step = -1.0;
+  CHECK_THROWS_WITH(TimeIntegrator(f, swing.dofs, swing.mass, swing.p.rest(), swing.mass, o),
+                    Catch::Contains("time_step"));
+}
