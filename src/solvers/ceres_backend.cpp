@@ -74,25 +74,12 @@ SolverSummary ceres_solve(const EnergyFunction& energy, const DofMap& dofs, Eige
   s.backend = to_string(options.backend);
   detail::FreeDofEvaluator evaluator(energy, dofs, x, options, s);
   Eigen::VectorXd xf = dofs.restrict(x);
-  Eigen::VectorXd g0(dofs.num_free());
-  const double e0 = evaluator.evaluate(xf.data(), g0.data());
   auto finish = [&] {
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return s;
   };
-  if (!evaluator.has_best()) {
-    s.status = SolverStatus::NumericalError;
-    s.message = evaluator.error().empty() ? detail::concat("the initial state is infeasible (energy ", e0, ")")
-                                          : "at the initial state: " + evaluator.error();
-    return finish();
-  }
-  s.usable = true;
-  s.initial_energy = e0;
-  s.initial_gradient_norm = g0.norm();
-  if (options.log) *options.log << IterationRecord::header() << "\n";
-  evaluator.record(0, e0, s.initial_gradient_norm, 0.0, 0.0);
-  const double target =
-      std::max(options.gradient_tolerance * s.initial_gradient_norm, options.absolute_gradient_tolerance);
+  if (!evaluator.start(xf.data())) return finish();
+  const double target = evaluator.gradient_target();
 
   Callback callback(evaluator, target);
   o.line_search_type = ceres::WOLFE;

@@ -61,25 +61,13 @@ SolverSummary nlopt_solve(const EnergyFunction& energy, const DofMap& dofs, Eige
   Eigen::VectorXd::Map(xf.data(), dofs.num_free()) = dofs.restrict(x);
 
   // The initial state: its gradient norm anchors the relative test, and a NaN there is a NumericalError.
-  std::vector<double> g0(dofs.num_free());
-  const double e0 = evaluator.evaluate(xf.data(), g0.data());
   auto finish = [&] {
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return s;
   };
-  if (!evaluator.has_best()) {
-    s.status = SolverStatus::NumericalError;
-    s.message = evaluator.error().empty() ? detail::concat("the initial state is infeasible (energy ", e0, ")")
-                                          : "at the initial state: " + evaluator.error();
-    return finish();
-  }
-  s.usable = true;
-  s.initial_energy = e0;
-  s.initial_gradient_norm = evaluator.best_gradient_norm();
-  if (options.log) *options.log << IterationRecord::header() << "\n";
-  evaluator.record(0, e0, s.initial_gradient_norm, 0.0, 0.0);
-  const double target =
-      std::max(options.gradient_tolerance * s.initial_gradient_norm, options.absolute_gradient_tolerance);
+  if (!evaluator.start(xf.data())) return finish();
+  const double e0 = s.initial_energy;
+  const double target = evaluator.gradient_target();
 
   nlopt::opt opt(algorithm, static_cast<unsigned>(dofs.num_free()));
   Context context{&evaluator, &opt, target, false, 0, 0.0, Eigen::VectorXd()};

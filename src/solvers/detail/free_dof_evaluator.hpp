@@ -3,6 +3,7 @@
 // every back end report the same summary — evaluation counts, the best (lowest finite energy) state seen, the
 // first NaN error, and the shared gradient stopping test.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -54,6 +55,32 @@ class FreeDofEvaluator {
       }
     }
     return e;
+  }
+
+  /// Evaluates the initial state x_free (the free DOFs) and fills the summary's initial fields, the log header and
+  /// the iteration-0 record, as every gradient back end starts. Returns false, with status NumericalError and a
+  /// message in the summary, when the start is infeasible (+inf) or NaN.
+  bool start(const double* x_free) {
+    Eigen::VectorXd g0(dofs_.num_free());
+    const double e0 = evaluate(x_free, g0.data());
+    if (!has_best_) {
+      summary_.status = SolverStatus::NumericalError;
+      summary_.message = error_.empty() ? detail::concat("the initial state is infeasible (energy ", e0, ")")
+                                        : "at the initial state: " + error_;
+      return false;
+    }
+    summary_.usable = true;
+    summary_.initial_energy = e0;
+    summary_.initial_gradient_norm = g0.norm();
+    if (options_.log) *options_.log << IterationRecord::header() << "\n";
+    record(0, e0, summary_.initial_gradient_norm, 0.0, 0.0);
+    return true;
+  }
+
+  /// The gradient-norm target of the back ends: max(gradient_tolerance·‖g0‖, absolute_gradient_tolerance).
+  double gradient_target() const {
+    return std::max(options_.gradient_tolerance * summary_.initial_gradient_norm,
+                    options_.absolute_gradient_tolerance);
   }
 
   bool has_best() const { return has_best_; }

@@ -54,11 +54,7 @@ TEST_CASE("EWS96: derivatives pass the Taylor tests", "[energies][bending]") {
       test::require_derivatives_pass(curved, test::perturbed(test::thread(0.8, 0.01, 0.012), 1e-3, rng));
   }
   SECTION("the grid term on the derivative-check sheet") {
-    const QuadGrid grid = derivative_check_grid();
-    const DerivativeCheckReport r =
-        check_model_derivatives(find_model("EWS96"), derivative_check_sheet(), Material{}, 1, &grid);
-    INFO(r.log());
-    CHECK(r.passed);
+    test::require_grid_term_derivatives("EWS96");
   }
 }
 

@@ -36,11 +36,7 @@ TEST_CASE("EB00: derivatives pass the Taylor tests", "[energies][bending]") {
     for (double phi : {2.5, 3.0}) test::require_derivatives_pass(straight, test::thread(phi, 0.01, 0.014));
   }
   SECTION("the grid term on the derivative-check sheet") {
-    const QuadGrid grid = derivative_check_grid();
-    const DerivativeCheckReport r =
-        check_model_derivatives(find_model("EB00"), derivative_check_sheet(), Material{}, 1, &grid);
-    INFO(r.log());
-    CHECK(r.passed);
+    test::require_grid_term_derivatives("EB00");
   }
 }
 

@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include <bendlab/energies/calibration.hpp>
+#include <bendlab/energies/model_check.hpp>
 #include <bendlab/energies/registry.hpp>
 
 namespace bendlab::test {
@@ -72,6 +73,15 @@ inline double grid_calibration(const std::string& id, int n, double direction, d
   const TriangleMesh sheet = make_rectangle(width, 1.0, n, n);
   const QuadGrid grid = quad_grid_view(n, n);
   return cylinder_calibration(find_model(id), sheet, Material{}, 0.5, direction, &grid).ratio;
+}
+
+/// The grid term of model `id` on the derivative-check sheet with its quad grid: what
+/// `bendlab check-derivatives --model ID` runs, and must pass.
+inline void require_grid_term_derivatives(const std::string& id) {
+  const QuadGrid grid = derivative_check_grid();
+  const DerivativeCheckReport r = check_model_derivatives(find_model(id), derivative_check_sheet(), Material{}, 1, &grid);
+  INFO(r.log());
+  CHECK(r.passed);
 }
 
 }  // namespace bendlab::test
