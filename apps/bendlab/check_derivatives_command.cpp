@@ -28,6 +28,13 @@ nlohmann::json series_json(const TaylorSeries& s) {
   return {{"slope", s.slope}, {"decades", s.decades}, {"expected_order", s.expected_order}, {"exact", s.exact},
           {"passed", s.passed}, {"h", s.h}, {"remainder", s.remainder}};
 }
+// "slope 2.00", or "exact" when every remainder is at round-off (a linear or quadratic energy has no slope).
+std::string slope_text(const TaylorSeries& s) {
+  if (s.exact) return "exact";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "slope %.2f", s.slope);
+  return buffer;
+}
 }  // namespace
 
 Command add_check_derivatives_command(CLI::App& app) {
@@ -74,10 +81,11 @@ Command add_check_derivatives_command(CLI::App& app) {
                                {"hessian_via_gradient", series_json(r.hessian_gradient)},
                                {"central_difference_error", r.central_difference_error}});
               } else {
-                std::printf("%-8s %s  gradient slope %.2f, hessian slope %.2f, hessian-via-gradient slope %.2f, "
-                            "central-difference error %.1e\n",
-                            m->id.c_str(), r.passed ? "PASS" : "FAIL", r.gradient.slope, r.hessian.slope,
-                            r.hessian_gradient.slope, r.central_difference_error);
+                std::printf("%-8s %s  gradient %s, hessian %s, hessian-via-gradient %s, central-difference error "
+                            "%.1e\n",
+                            m->id.c_str(), r.passed ? "PASS" : "FAIL", slope_text(r.gradient).c_str(),
+                            slope_text(r.hessian).c_str(), slope_text(r.hessian_gradient).c_str(),
+                            r.central_difference_error);
                 if (o->verbose || !r.passed) std::cout << r.log() << "\n";
               }
             }
