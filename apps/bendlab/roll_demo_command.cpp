@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <bendlab/mesh/face_areas.hpp>
 #include <bendlab/common/error.hpp>
 #include <bendlab/energies/calibration.hpp>
 #include <bendlab/energies/core/objective.hpp>
@@ -42,12 +43,7 @@ Eigen::VectorXd face_energy_density(const TermBase& term, const Eigen::VectorXd&
   } else {
     density = e;
   }
-  for (int f = 0; f < rest.num_faces(); ++f) {
-    const Eigen::Vector3d u = (rest.V.row(rest.F(f, 1)) - rest.V.row(rest.F(f, 0))).transpose();
-    const Eigen::Vector3d v = (rest.V.row(rest.F(f, 2)) - rest.V.row(rest.F(f, 0))).transpose();
-    density[f] /= 0.5 * u.cross(v).norm();
-  }
-  return density;
+  return density.cwiseQuotient(face_areas(rest));
 }
 }  // namespace
 

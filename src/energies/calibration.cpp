@@ -1,3 +1,4 @@
+#include <bendlab/mesh/face_areas.hpp>
 #include <bendlab/energies/calibration.hpp>
 
 #include <cmath>
@@ -32,12 +33,7 @@ CylinderCalibration cylinder_calibration(const ModelInfo& model, const TriangleM
                                          const QuadGrid* grid) {
   const MeshTopology topology = build_topology(flat.F, flat.num_vertices());
   const std::unique_ptr<TermBase> term = model.make(ModelContext{flat, topology, material, grid});
-  double area = 0.0;
-  for (int f = 0; f < flat.num_faces(); ++f) {
-    const Eigen::Vector3d u = (flat.V.row(flat.F(f, 1)) - flat.V.row(flat.F(f, 0))).transpose();
-    const Eigen::Vector3d v = (flat.V.row(flat.F(f, 2)) - flat.V.row(flat.F(f, 0))).transpose();
-    area += 0.5 * u.cross(v).norm();
-  }
+  const double area = face_areas(flat).sum();
   CylinderCalibration c;
   c.energy = term->value(as_dof_vector(roll_onto_cylinder(flat.V, radius, bend_direction)));
   c.kirchhoff_energy = 0.5 * material.bending_stiffness() / (radius * radius) * area;

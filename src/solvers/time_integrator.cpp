@@ -1,3 +1,4 @@
+#include <bendlab/mesh/face_areas.hpp>
 #include <bendlab/solvers/time_integrator.hpp>
 
 #include <chrono>
@@ -38,13 +39,10 @@ void TimeIntegratorOptions::validate() const {
 Eigen::VectorXd lumped_masses(const TriangleMesh& rest, double areal_density) {
   if (!(areal_density > 0.0 && std::isfinite(areal_density)))
     throw ParameterError(detail::concat("lumped_masses: areal_density = ", areal_density, " must be > 0 (kg/m^2)"));
+  const Eigen::VectorXd areas = face_areas(rest);
   Eigen::VectorXd m = Eigen::VectorXd::Zero(3 * rest.num_vertices());
-  for (int f = 0; f < rest.num_faces(); ++f) {
-    const Eigen::Vector3d u = (rest.V.row(rest.F(f, 1)) - rest.V.row(rest.F(f, 0))).transpose();
-    const Eigen::Vector3d w = (rest.V.row(rest.F(f, 2)) - rest.V.row(rest.F(f, 0))).transpose();
-    const double share = areal_density * 0.5 * u.cross(w).norm() / 3.0;
-    for (int k = 0; k < 3; ++k) m.segment<3>(3 * rest.F(f, k)).array() += share;
-  }
+  for (int f = 0; f < rest.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) m.segment<3>(3 * rest.F(f, k)).array() += areal_density * areas[f] / 3.0;
   return m;
 }
 
