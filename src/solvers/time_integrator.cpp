@@ -163,13 +163,17 @@ SolverSummary TimeIntegrator::implicit_step(bool bdf2) {
   Eigen::VectorXd v_new = bdf2 ? Eigen::VectorXd((3.0 * x - 4.0 * x_ + x_prev_) / (2.0 * h))
                                : Eigen::VectorXd((x - x_) / h);
   for (int d : dofs_.fixed_dofs()) v_new[d] = 0.0;
+  advance(x, v_new, h);
+  return summary;
+}
+
+void TimeIntegrator::advance(const Eigen::VectorXd& x_new, const Eigen::VectorXd& v_new, double h) {
   x_prev_ = x_;
   v_prev_ = v_;
-  x_ = x;
+  x_ = x_new;
   v_ = v_new;
   time_ += h;
   ++steps_;
-  return summary;
 }
 
 SolverSummary TimeIntegrator::explicit_step() {
@@ -208,12 +212,7 @@ SolverSummary TimeIntegrator::explicit_step() {
   s.status = SolverStatus::Converged;
   s.usable = true;
   s.message = "explicit step";
-  x_prev_ = x_;
-  v_prev_ = v_;
-  x_ = x_new;
-  v_ = v_new;
-  time_ += h;
-  ++steps_;
+  advance(x_new, v_new, h);
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;
 }

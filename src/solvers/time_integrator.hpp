@@ -78,6 +78,8 @@ class TimeIntegrator {
  private:
   SolverSummary implicit_step(bool bdf2);
   SolverSummary explicit_step();
+  // Accepts (x_new, v_new) as the state one step of length h later, keeping the previous one for BDF2.
+  void advance(const Eigen::VectorXd& x_new, const Eigen::VectorXd& v_new, double h);
 
   const EnergyFunction& energy_;
   const DofMap& dofs_;
