@@ -52,7 +52,8 @@ file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src ${BENDLAB_INCLUDE_ROOT}/bendlab SYMBOLI
 
 # Common compile settings of every bendlab target.
 add_library(bendlab_options INTERFACE)
-target_include_directories(bendlab_options INTERFACE $<BUILD_INTERFACE:${BENDLAB_INCLUDE_ROOT}>)
+target_include_directories(bendlab_options INTERFACE $<BUILD_INTERFACE:${BENDLAB_INCLUDE_ROOT}>
+                                                    $<INSTALL_INTERFACE:include>)
 target_compile_options(bendlab_options INTERFACE -Wall -Wextra -Wno-unused-parameter)
 target_link_libraries(bendlab_options INTERFACE Eigen3::Eigen)
 
@@ -71,3 +72,22 @@ endif()
 if(BENDLAB_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# ---------------------------------------------------------------------------
+# Installation: `cmake --install build --prefix P` puts the libraries, the headers (P/include/bendlab/...), the
+# tool and a CMake package (find_package(bendlab), examples/custom_energy) under P.
+# ---------------------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS bendlab_options bendlab_mesh bendlab_energies bendlab_solvers bendlab_scene
+        EXPORT bendlabTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS bendlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bendlab FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT bendlabTargets NAMESPACE bendlab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bendlab)
+configure_package_config_file(cmake/bendlabConfig.cmake.in ${CMAKE_BINARY_DIR}/bendlabConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bendlab)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/bendlabConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/bendlabConfig.cmake ${CMAKE_BINARY_DIR}/bendlabConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bendlab)

@@ -9,5 +9,6 @@ add_executable(bendlab
   bendlab/robustness_command.cpp
   bendlab/curvature_command.cpp
   bendlab/sheet_command.cpp
+  bendlab/run_command.cpp
 )
-target_link_libraries(bendlab PRIVATE bendlab_energies bendlab_solvers CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(bendlab PRIVATE bendlab_energies bendlab_solvers bendlab_scene CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,115 @@
+#pragma once
+/// \file
+/// A scene: everything one run needs — the sheet, its material, the energy terms it names (and only those), the
+/// supports, the dead loads, the start state, the solve (static) or the integration (dynamic), and what to write.
+/// Read from JSON by read_scene (scene_parser.hpp); every field, its unit and its default is in docs/scenes.md.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <bendlab/energies/core/material.hpp>
+#include <bendlab/mesh/generators.hpp>
+#include <bendlab/solvers/solver_options.hpp>
+#include <bendlab/solvers/time_integrator.hpp>
+
+namespace bendlab {
+
+/// The rest mesh: a generator with its parameters, or an OBJ file.
+struct MeshSpec {
+  enum class Kind { Disk, Rectangle, Equilateral, Obj };
+  Kind kind = Kind::Disk;
+  double radius = 0.15;  ///< disk: m
+  int rings = 15;        ///< disk: rings of vertices (ring k at radius k·radius/rings)
+  int segments = 6;      ///< disk: vertices on the innermost ring (6: near-equilateral)
+  double width = 0.5, height = 0.5;  ///< rectangle, equilateral: m
+  int nx = 20, ny = 20;              ///< rectangle: cells
+  TriangulationPattern pattern = TriangulationPattern::Regular;  ///< rectangle
+  double edge_length = 0.025;        ///< equilateral: m
+  std::string path;                  ///< obj: file (relative paths are relative to the scene file)
+};
+
+/// One energy term: a model id of the registry and the material it reads (the scene's, with this term's
+/// overrides applied).
+struct EnergySpec {
+  std::string model;
+  Material material;
+};
+
+/// Supports. Every listed vertex keeps its start position (all three coordinates).
+struct ConstraintSpec {
+  std::vector<int> pins;  ///< vertex indices
+  struct Disk {
+    Eigen::Vector2d center{0.0, 0.0};  ///< m, in the rest xy-plane
+    double radius = 0.0;               ///< m: vertices with rest |xy − center| ≤ radius (+1e-9 m) are held
+  };
+  std::vector<Disk> clamp_disks;
+  struct Box {
+    Eigen::Vector3d min, max;  ///< m: vertices whose rest position lies in the box (±1e-9 m) are held
+  };
+  std::vector<Box> clamp_boxes;
+};
+
+/// Dead loads: f, constant in x, ramped together by the load factor of load stepping.
+struct LoadSpec {
+  std::optional<Eigen::Vector3d> gravity;  ///< acceleration g in m/s² on the lumped masses ρ_A Ā/3
+  struct Point {
+    int vertex;
+    Eigen::Vector3d force;  ///< N
+  };
+  std::vector<Point> point_loads;
+  /// Pressure p in Pa on the rest surface, along the rest vertex normals (area-weighted): a dead load, right
+  /// for small deflections (plates), not a follower pressure.
+  double pressure = 0.0;
+};
+
+/// The state the solve starts from: the rest state, plus an optional small random out-of-plane perturbation of
+/// the free vertices that breaks the mesh's symmetry (a perfectly symmetric start can stay on a symmetric
+/// saddle: a Cusick drape from an exactly flat, exactly axisymmetric state has no reason to choose its folds).
+struct InitialStateSpec {
+  double perturbation = 0.0;  ///< m: z += perturbation·u, u uniform in [−1, 1] per free vertex
+  unsigned seed = 1;
+};
+
+struct StaticSpec {
+  SolverOptions solver;
+  int load_steps = 1;      ///< the dead loads are applied in this many equal increments (load stepping)
+  bool stability = true;   ///< report the smallest Hessian eigenvalues of the result (saddle check)
+};
+
+struct DynamicSpec {
+  TimeIntegratorOptions integrator;
+  int frames = 50;
+  int steps_per_frame = 1;
+};
+
+/// Scene-specific measurements of the result.
+struct CusickSpec {
+  Eigen::Vector2d center{0.0, 0.0};  ///< m
+  double support_radius = 0.09;      ///< m (the 18 cm support disks of BS 5058)
+};
+
+struct OutputSpec {
+  bool obj = true;
+  bool vtk = true;
+  bool frames = true;  ///< dynamic runs: frames/frame_NNNN.{obj,vtk}
+  std::optional<CusickSpec> cusick;
+};
+
+struct Scene {
+  std::string name;
+  std::string description;
+  MeshSpec mesh;
+  Material material;
+  std::vector<EnergySpec> energies;
+  ConstraintSpec constraints;
+  LoadSpec loads;
+  InitialStateSpec initial_state;
+  std::optional<StaticSpec> static_solve;  ///< exactly one of static_solve and dynamics is set
+  std::optional<DynamicSpec> dynamics;
+  OutputSpec outputs;
+};
+
+}  // namespace bendlab

@@ -1,0 +1,122 @@
+#include <bendlab/scene/scene_builder.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <random>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/energies/calibration.hpp>
+#include <bendlab/energies/registry.hpp>
+#include <bendlab/mesh/face_areas.hpp>
+#include <bendlab/mesh/obj_io.hpp>
+#include <bendlab/mesh/validate.hpp>
+#include <bendlab/solvers/time_integrator.hpp>
+
+namespace bendlab {
+
+namespace {
+// Rest positions inside a support region are compared with this slack (m), so that a ring of vertices exactly on
+// the region's edge (the disk generator puts one at radius k·R/rings) is held whatever the round-off.
+constexpr double kRegionSlack = 1e-9;
+
+std::vector<int> fixed_vertices(const ConstraintSpec& c, const TriangleMesh& rest) {
+  std::vector<int> fixed;
+  for (std::size_t k = 0; k < c.pins.size(); ++k) {
+    if (c.pins[k] >= rest.num_vertices())
+      throw ParameterError(detail::concat("constraints.pins[", k, "]: vertex ", c.pins[k], " outside [0, ",
+                                          rest.num_vertices(), ") of the mesh"));
+    fixed.push_back(c.pins[k]);
+  }
+  for (std::size_t k = 0; k < c.clamp_disks.size(); ++k) {
+    const auto& d = c.clamp_disks[k];
+    const std::size_t before = fixed.size();
+    for (int v = 0; v < rest.num_vertices(); ++v)
+      if ((rest.V.row(v).head<2>().transpose() - d.center).norm() <= d.radius + kRegionSlack) fixed.push_back(v);
+    if (fixed.size() == before)
+      throw ParameterError(detail::concat("constraints.clamp_disks[", k, "]: no rest vertex within ", d.radius,
+                                          " m of (", d.center.x(), ", ", d.center.y(), ")"));
+  }
+  for (std::size_t k = 0; k < c.clamp_boxes.size(); ++k) {
+    const auto& b = c.clamp_boxes[k];
+    const std::size_t before = fixed.size();
+    for (int v = 0; v < rest.num_vertices(); ++v) {
+      const Eigen::Vector3d x = rest.V.row(v).transpose();
+      if ((x.array() >= b.min.array() - kRegionSlack).all() && (x.array() <= b.max.array() + kRegionSlack).all())
+        fixed.push_back(v);
+    }
+    if (fixed.size() == before)
+      throw ParameterError(detail::concat("constraints.clamp_boxes[", k, "]: no rest vertex in the box"));
+  }
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  return fixed;
+}
+
+Eigen::VectorXd dead_load(const LoadSpec& l, const TriangleMesh& rest, const Eigen::VectorXd& masses) {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * rest.num_vertices());
+  if (l.gravity)
+    for (int v = 0; v < rest.num_vertices(); ++v) f.segment<3>(3 * v) += masses[3 * v] * *l.gravity;
+  for (std::size_t k = 0; k < l.point_loads.size(); ++k) {
+    const auto& p = l.point_loads[k];
+    if (p.vertex >= rest.num_vertices())
+      throw ParameterError(detail::concat("loads.point_loads[", k, "].vertex: ", p.vertex, " outside [0, ",
+                                          rest.num_vertices(), ")"));
+    f.segment<3>(3 * p.vertex) += p.force;
+  }
+  if (l.pressure != 0.0)
+    for (int t = 0; t < rest.num_faces(); ++t) {
+      const Eigen::Vector3d a = rest.V.row(rest.F(t, 0)), b = rest.V.row(rest.F(t, 1)), c = rest.V.row(rest.F(t, 2));
+      // ½ (b − a) × (c − a) is the area-weighted normal; each vertex carries a third of the face's force.
+      const Eigen::Vector3d share = l.pressure * (b - a).cross(c - a) / 6.0;
+      for (int i = 0; i < 3; ++i) f.segment<3>(3 * rest.F(t, i)) += share;
+    }
+  return f;
+}
+}  // namespace
+
+TriangleMesh make_scene_mesh(const MeshSpec& s, std::optional<QuadGrid>* grid) {
+  TriangleMesh mesh;
+  switch (s.kind) {
+    case MeshSpec::Kind::Disk: mesh = make_disk(s.radius, s.rings, s.segments); break;
+    case MeshSpec::Kind::Rectangle:
+      mesh = make_rectangle(s.width, s.height, s.nx, s.ny, s.pattern);
+      if (grid) *grid = quad_grid_view(s.nx, s.ny);
+      break;
+    case MeshSpec::Kind::Equilateral: mesh = make_equilateral_sheet(s.width, s.height, s.edge_length); break;
+    case MeshSpec::Kind::Obj: mesh = read_obj(s.path); break;
+  }
+  validate_mesh(mesh);
+  return mesh;
+}
+
+std::unique_ptr<BuiltScene> build_scene(const Scene& scene) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto b = std::make_unique<BuiltScene>();
+  b->rest = make_scene_mesh(scene.mesh, &b->grid);
+  b->topology = build_topology(b->rest.F, b->rest.num_vertices());
+  b->objective = Objective(b->rest.num_vertices());
+  for (std::size_t k = 0; k < scene.energies.size(); ++k) {
+    const EnergySpec& e = scene.energies[k];
+    const ModelInfo& model = find_model(e.model);
+    if (needs_quad_grid(model) && !b->grid)
+      throw ParameterError(detail::concat("energies[", k, "].model: ", e.model,
+                                          " is a quad-grid model; use mesh.generator \"rectangle\""));
+    const ModelContext context{b->rest, b->topology, e.material, b->grid ? &*b->grid : nullptr};
+    b->objective.add_term(model.make(context));
+  }
+  b->fixed_vertices = fixed_vertices(scene.constraints, b->rest);
+  b->dofs = DofMap(3 * b->rest.num_vertices(), vertex_dofs(b->fixed_vertices));
+  b->masses = scene.material.areal_density * lumped_masses(b->rest, 1.0);
+  b->load = dead_load(scene.loads, b->rest, b->masses);
+  b->start = as_dof_vector(b->rest.V);
+  if (scene.initial_state.perturbation > 0.0) {
+    std::mt19937 rng(scene.initial_state.seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int v = 0; v < b->rest.num_vertices(); ++v)
+      if (!b->dofs.is_fixed(3 * v + 2)) b->start[3 * v + 2] += scene.initial_state.perturbation * u(rng);
+  }
+  b->build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return b;
+}
+
+}  // namespace bendlab

@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// Scene → the objects a solve needs: the rest mesh, the objective holding exactly the energy terms the scene
+/// names ("model only what a scene needs"), the supports as a DofMap, the dead loads as one vector, the start.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <bendlab/energies/core/objective.hpp>
+#include <bendlab/mesh/generators.hpp>
+#include <bendlab/mesh/topology.hpp>
+#include <bendlab/scene/scene.hpp>
+#include <bendlab/solvers/dof_map.hpp>
+
+namespace bendlab {
+
+struct BuiltScene {
+  TriangleMesh rest;
+  MeshTopology topology;
+  std::optional<QuadGrid> grid;        ///< the rectangle generator's quad grid (grid models need it)
+  Objective objective{0};              ///< the named energy terms, in scene order
+  std::vector<int> fixed_vertices;     ///< sorted, unique
+  DofMap dofs;
+  Eigen::VectorXd load;                ///< dead loads f (N per DOF): E_total = E(x) − fᵀx
+  Eigen::VectorXd masses;              ///< lumped masses per DOF (kg), ρ_A Ā/3 per vertex
+  Eigen::VectorXd start;               ///< x0 (m): rest positions plus the initial perturbation
+  double build_seconds = 0.0;
+};
+
+/// The rest mesh of a MeshSpec (validated; MeshError/FileError with the reason).
+TriangleMesh make_scene_mesh(const MeshSpec& spec, std::optional<QuadGrid>* grid = nullptr);
+
+/// Builds everything; throws ParameterError naming the scene field when the scene does not fit its mesh (a pin
+/// index out of range, a clamp region that holds no vertex, a grid model on a mesh without a quad grid).
+std::unique_ptr<BuiltScene> build_scene(const Scene& scene);
+
+}  // namespace bendlab

@@ -1,0 +1,226 @@
+#include <bendlab/scene/scene_parser.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/energies/registry.hpp>
+#include <bendlab/scene/json_reader.hpp>
+
+namespace bendlab {
+
+namespace {
+constexpr double kInf = 1e300;
+constexpr int kMaxInt = std::numeric_limits<int>::max();
+
+// Reads the material fields present in `j` over `m` (the defaults, or the scene's material for a term).
+void read_material(JsonObject j, Material& m) {
+  m.youngs_modulus = j.number("youngs_modulus", m.youngs_modulus, 0.0, kInf, true);
+  m.poisson_ratio = j.number("poisson_ratio", m.poisson_ratio, -1.0, 0.5, true, true);
+  m.thickness = j.number("thickness", m.thickness, 0.0, kInf, true);
+  m.areal_density = j.number("areal_density", m.areal_density, 0.0, kInf);
+  const auto d = j.optional_number("bending_stiffness", 0.0, kInf, true);
+  const auto kes = j.optional_number("bending_rigidity_kes", 0.0, kInf, true);
+  if (d && kes) j.fail("bending_rigidity_kes", "give bending_stiffness (N m) or bending_rigidity_kes (gf cm^2/cm), not both");
+  if (d) m.bending_stiffness_override = *d;
+  if (kes) m.bending_stiffness_override = *kes * kKesBendingRigidityUnit;
+  j.finish();
+}
+
+MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
+  MeshSpec s;
+  const std::string generator = j.string("generator", std::nullopt, {"disk", "rectangle", "equilateral", "obj"});
+  if (generator == "disk") {
+    s.kind = MeshSpec::Kind::Disk;
+    s.radius = j.number("radius", s.radius, 0.0, kInf, true);
+    s.rings = j.integer("rings", s.rings, 1, 2000);
+    s.segments = j.integer("segments", s.segments, 3, 64);
+  } else if (generator == "rectangle") {
+    s.kind = MeshSpec::Kind::Rectangle;
+    s.width = j.number("width", s.width, 0.0, kInf, true);
+    s.height = j.number("height", s.height, 0.0, kInf, true);
+    s.nx = j.integer("nx", s.nx, 1, 4000);
+    s.ny = j.integer("ny", s.ny, 1, 4000);
+    const std::string pattern =
+        j.string("pattern", "regular", {"regular", "alternating", "criss-cross", "jittered"});
+    s.pattern = pattern_from_string(pattern);
+  } else if (generator == "equilateral") {
+    s.kind = MeshSpec::Kind::Equilateral;
+    s.width = j.number("width", s.width, 0.0, kInf, true);
+    s.height = j.number("height", s.height, 0.0, kInf, true);
+    s.edge_length = j.number("edge_length", s.edge_length, 0.0, kInf, true);
+  } else {
+    s.kind = MeshSpec::Kind::Obj;
+    const std::filesystem::path path = j.string("path", std::nullopt);
+    s.path = path.is_absolute() ? path.string() : (std::filesystem::path(base_directory) / path).string();
+  }
+  j.finish();
+  return s;
+}
+
+std::vector<EnergySpec> read_energies(JsonObject& root, const Material& material) {
+  std::vector<std::string> ids;
+  for (const ModelInfo& m : model_registry())
+    if (m.kind != ModelKind::External) ids.push_back(m.id);
+  std::vector<EnergySpec> out;
+  for (JsonObject e : root.objects("energies")) {
+    if (e.has("model") && e.raw("model") == "gravity")
+      e.fail("model", "\"gravity\" is a load: write \"loads\": {\"gravity\": [0, 0, -9.81]} instead");
+    EnergySpec spec{e.string("model", std::nullopt, ids), material};
+    if (auto overrides = e.object("material")) read_material(*overrides, spec.material);
+    e.finish();
+    out.push_back(spec);
+  }
+  if (out.empty()) root.fail("energies", "at least one energy term is required (a membrane and/or a bending model)");
+  return out;
+}
+
+ConstraintSpec read_constraints(JsonObject j) {
+  ConstraintSpec s;
+  s.pins = j.integers("pins", 0, kMaxInt);
+  for (JsonObject d : j.objects("clamp_disks")) {
+    ConstraintSpec::Disk disk;
+    disk.center = d.vector("center", 2, Eigen::Vector2d(0.0, 0.0));
+    disk.radius = d.number("radius", std::nullopt, 0.0, kInf, true);
+    d.finish();
+    s.clamp_disks.push_back(disk);
+  }
+  for (JsonObject b : j.objects("clamp_boxes")) {
+    ConstraintSpec::Box box{b.vector("min", 3, std::nullopt), b.vector("max", 3, std::nullopt)};
+    if ((box.min.array() > box.max.array()).any()) b.fail("max", "every entry of max must be >= the one of min");
+    b.finish();
+    s.clamp_boxes.push_back(box);
+  }
+  j.finish();
+  return s;
+}
+
+LoadSpec read_loads(JsonObject j) {
+  LoadSpec s;
+  if (j.has("gravity")) s.gravity = Eigen::Vector3d(j.vector("gravity", 3, std::nullopt));
+  for (JsonObject p : j.objects("point_loads")) {
+    LoadSpec::Point point{p.integer("vertex", std::nullopt, 0, kMaxInt), p.vector("force", 3, std::nullopt)};
+    p.finish();
+    s.point_loads.push_back(point);
+  }
+  s.pressure = j.number("pressure", 0.0);
+  j.finish();
+  return s;
+}
+
+void read_solver_options(JsonObject& j, SolverOptions& o) {
+  std::vector<std::string> backends;
+  for (SolverBackend b : {SolverBackend::Newton, SolverBackend::NloptLbfgs, SolverBackend::NloptTruncatedNewton,
+                          SolverBackend::NloptMma, SolverBackend::CeresLbfgs, SolverBackend::CeresBfgs,
+                          SolverBackend::CeresNonlinearCg})
+    backends.push_back(to_string(b));
+  o.backend = solver_backend_from_string(j.string("backend", to_string(o.backend), backends));
+  o.psd = psd_strategy_from_string(j.string("psd", to_string(o.psd), {"project", "shift"}));
+  o.linear_solver.type = linear_solver_from_string(
+      j.string("linear_solver", to_string(o.linear_solver.type),
+               {"cholmod-simplicial", "cholmod-supernodal", "eigen-ldlt", "cg"}));
+  o.max_iterations = j.integer("max_iterations", o.max_iterations, 1, 10000000);
+  o.gradient_tolerance = j.number("gradient_tolerance", o.gradient_tolerance, 0.0, 1.0);
+  o.absolute_gradient_tolerance = j.number("absolute_gradient_tolerance", o.absolute_gradient_tolerance, 0.0, kInf);
+  o.max_step = j.number("max_step", o.max_step, 0.0, kInf);
+}
+
+StaticSpec read_static(JsonObject j) {
+  StaticSpec s;
+  read_solver_options(j, s.solver);
+  s.load_steps = j.integer("load_steps", s.load_steps, 1, 100000);
+  s.stability = j.boolean("stability", s.stability);
+  j.finish();
+  return s;
+}
+
+DynamicSpec read_dynamics(JsonObject j) {
+  DynamicSpec s;
+  TimeIntegratorOptions& o = s.integrator;
+  o.scheme = integrator_scheme_from_string(
+      j.string("method", to_string(o.scheme), {"backward-euler", "bdf2", "symplectic-euler"}));
+  o.time_step = j.number("dt", o.time_step, 0.0, kInf, true);
+  o.rayleigh_mass = j.number("rayleigh_alpha", o.rayleigh_mass, 0.0, kInf);
+  o.rayleigh_stiffness = j.number("rayleigh_beta", o.rayleigh_stiffness, 0.0, kInf);
+  s.frames = j.integer("frames", s.frames, 0, 1000000);
+  s.steps_per_frame = j.integer("steps_per_frame", s.steps_per_frame, 1, 1000000);
+  if (auto newton = j.object("newton")) {
+    read_solver_options(*newton, o.newton);
+    newton->finish();
+  }
+  j.finish();
+  return s;
+}
+
+OutputSpec read_outputs(JsonObject j) {
+  OutputSpec s;
+  s.obj = j.boolean("obj", s.obj);
+  s.vtk = j.boolean("vtk", s.vtk);
+  s.frames = j.boolean("frames", s.frames);
+  if (auto c = j.object("cusick")) {
+    CusickSpec cusick;
+    cusick.center = c->vector("center", 2, cusick.center);
+    cusick.support_radius = c->number("support_radius", cusick.support_radius, 0.0, kInf, true);
+    c->finish();
+    s.cusick = cusick;
+  }
+  j.finish();
+  return s;
+}
+}  // namespace
+
+Scene parse_scene(const nlohmann::json& document, const std::string& base_directory) {
+  JsonObject root(document, "");
+  Scene scene;
+  scene.name = root.string("name", "scene");
+  scene.description = root.string("description", "");
+  auto mesh = root.object("mesh");
+  if (!mesh) root.fail("mesh", "missing (an object with a \"generator\": disk, rectangle, equilateral or obj)");
+  scene.mesh = read_mesh(*mesh, base_directory);
+  if (auto m = root.object("material")) read_material(*m, scene.material);
+  scene.energies = read_energies(root, scene.material);
+  if (auto c = root.object("constraints")) scene.constraints = read_constraints(*c);
+  if (auto l = root.object("loads")) scene.loads = read_loads(*l);
+  if (auto i = root.object("initial_state")) {
+    scene.initial_state.perturbation = i->number("perturbation", 0.0, 0.0, kInf);
+    scene.initial_state.seed = static_cast<unsigned>(i->integer("seed", 1, 0, kMaxInt));
+    i->finish();
+  }
+  auto solver = root.object("solver");
+  auto integrator = root.object("integrator");
+  if (solver && integrator)
+    root.fail("integrator", "a scene has either \"solver\" (static equilibrium) or \"integrator\" (dynamics), not both");
+  if (integrator)
+    scene.dynamics = read_dynamics(*integrator);
+  else
+    scene.static_solve = solver ? read_static(*solver) : StaticSpec{};
+  if (auto o = root.object("outputs")) scene.outputs = read_outputs(*o);
+  root.finish();
+  return scene;
+}
+
+Scene parse_scene_text(const std::string& text, const std::string& base_directory) {
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ParameterError(detail::concat("scene: not valid JSON: ", e.what()));
+  }
+  return parse_scene(document, base_directory);
+}
+
+Scene read_scene(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw FileError(detail::concat("cannot read the scene file '", path, "'"));
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return parse_scene_text(text.str(), std::filesystem::path(path).parent_path().string());
+  } catch (const ParameterError& e) {
+    throw ParameterError(detail::concat(path, ": ", e.what()));
+  }
+}
+
+}  // namespace bendlab

@@ -1,0 +1,300 @@
+#include <bendlab/scene/scene_runner.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/mesh/curvature.hpp>
+#include <bendlab/mesh/face_areas.hpp>
+#include <bendlab/mesh/obj_io.hpp>
+#include <bendlab/mesh/vtk_writer.hpp>
+#include <bendlab/scene/drape_metrics.hpp>
+#include <bendlab/scene/scene_builder.hpp>
+#include <bendlab/solvers/continuation.hpp>
+#include <bendlab/solvers/frame_writer.hpp>
+#include <bendlab/solvers/stability.hpp>
+#include <bendlab/solvers/static_solver.hpp>
+
+namespace bendlab {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Thrown from the solver's per-iteration callback when a stop was requested; Newton has then already written
+// its last accepted iterate into x.
+struct Interrupted {};
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0, double e = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c, d, e);
+  return buf;
+}
+
+nlohmann::json summary_json(const SolverSummary& s) {
+  return {{"backend", s.backend},
+          {"status", to_string(s.status)},
+          {"message", s.message},
+          {"iterations", s.iterations},
+          {"function_evaluations", s.function_evaluations},
+          {"gradient_evaluations", s.gradient_evaluations},
+          {"hessian_evaluations", s.hessian_evaluations},
+          {"final_energy_J", s.final_energy},
+          {"final_gradient_norm_J_per_m", s.final_gradient_norm},
+          {"seconds", s.seconds},
+          {"linear_solver_seconds", s.linear_solver_seconds}};
+}
+
+// What each term is and costs: elements, and the wall time of one value, gradient and Hessian evaluation of the
+// term alone at x (the Hessian into the objective's pattern).
+nlohmann::json term_costs(const Objective& objective, const Eigen::VectorXd& x) {
+  Eigen::VectorXd g;
+  Eigen::SparseMatrix<double> h;
+  objective.hessian(x, g, h, HessianOptions{});  // binds every term to the pattern
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& term : objective.terms()) {
+    g.setZero();
+    auto t = Clock::now();
+    const double e = term->value(x);
+    const double value_s = seconds_since(t);
+    t = Clock::now();
+    term->add_gradient(x, g);
+    const double gradient_s = seconds_since(t);
+    std::fill(h.valuePtr(), h.valuePtr() + h.nonZeros(), 0.0);
+    t = Clock::now();
+    term->add_hessian(x, g, h, HessianOptions{true});
+    const double hessian_s = seconds_since(t);
+    const int n = term->elements().num_elements;
+    out.push_back({{"term", term->name()},
+                   {"elements", n},
+                   {"stencil_vertices", term->elements().stencil_size},
+                   {"energy_J", e},
+                   {"value_s", value_s},
+                   {"gradient_s", gradient_s},
+                   {"projected_hessian_s", hessian_s},
+                   {"projected_hessian_us_per_element", n ? 1e6 * hessian_s / n : 0.0}});
+  }
+  return out;
+}
+
+// Per-vertex energy density of one term, J/m²: each element's energy shared equally by its stencil's vertices,
+// over the vertex's barycentric rest area.
+Eigen::VectorXd energy_density(const TermBase& term, const Eigen::VectorXd& x, const Eigen::VectorXd& vertex_area) {
+  const Eigen::VectorXd values = term.element_values(x);
+  const ElementList list = term.elements();
+  Eigen::VectorXd density = Eigen::VectorXd::Zero(vertex_area.size());
+  for (int e = 0; e < list.num_elements; ++e)
+    for (int i = 0; i < list.stencil_size; ++i) density[list.element(e)[i]] += values[e] / list.stencil_size;
+  for (int v = 0; v < density.size(); ++v) density[v] = vertex_area[v] > 0.0 ? density[v] / vertex_area[v] : 0.0;
+  return density;
+}
+
+void write_state(const std::string& dir, const BuiltScene& b, const Scene& scene, const Eigen::VectorXd& x,
+                 const Eigen::VectorXd& residual) {
+  const TriangleMesh mesh{as_positions(x), b.rest.F};
+  if (scene.outputs.obj) write_obj(dir + "final.obj", mesh);
+  if (!scene.outputs.vtk) return;
+  VtkFields fields;
+  const Eigen::VectorXd area = barycentric_areas(b.rest);
+  for (const auto& term : b.objective.terms())
+    fields.vertex_scalars.emplace_back("energy_density_" + term->name() + "_J_per_m2", energy_density(*term, x, area));
+  const VertexCurvature k = compute_curvature(mesh, b.topology);
+  fields.vertex_scalars.emplace_back("mean_curvature_1_per_m", k.mean);
+  fields.vertex_scalars.emplace_back("gaussian_curvature_1_per_m2", k.gaussian);
+  Eigen::VectorXd fixed = Eigen::VectorXd::Zero(b.rest.num_vertices());
+  for (int v : b.fixed_vertices) fixed[v] = 1.0;
+  fields.vertex_scalars.emplace_back("fixed", fixed);
+  fields.vertex_vectors.emplace_back("displacement_m", as_positions(x) - b.rest.V);
+  fields.vertex_vectors.emplace_back("residual_force_N", as_positions(residual));
+  write_vtk(dir + "final.vtk", mesh, fields);
+}
+
+nlohmann::json cusick_metrics(const CusickSpec& c, const BuiltScene& b, const Eigen::VectorXd& x) {
+  const TriangleMesh mesh{as_positions(x), b.rest.F};
+  const Eigen::VectorXd areas = face_areas(b.rest);
+  double disk_area = 0.0;
+  for (int f = 0; f < b.rest.num_faces(); ++f) {
+    bool inside = true;
+    for (int i = 0; i < 3; ++i)
+      inside = inside && (b.rest.V.row(b.rest.F(f, i)).head<2>().transpose() - c.center).norm() <= c.support_radius + 1e-9;
+    if (inside) disk_area += areas[f];
+  }
+  const double specimen_area = projected_area(b.rest), shadow_area = projected_area(mesh);
+  if (b.topology.boundary_loops.empty()) throw ParameterError("outputs.cusick: the mesh has no boundary (rim)");
+  const std::vector<int>* rim = &b.topology.boundary_loops.front();
+  for (const auto& loop : b.topology.boundary_loops)
+    if (loop.size() > rim->size()) rim = &loop;
+  const Eigen::VectorXd profile = rim_radius_profile(mesh.V, *rim, c.center);
+  return {{"drape_coefficient", drape_coefficient(shadow_area, disk_area, specimen_area)},
+          {"nodes", count_nodes(profile)},
+          {"shadow_area_m2", shadow_area},
+          {"disk_area_m2", disk_area},
+          {"specimen_area_m2", specimen_area},
+          {"rim_radius_min_m", profile.minCoeff()},
+          {"rim_radius_max_m", profile.maxCoeff()},
+          {"lowest_z_m", mesh.V.col(2).minCoeff()},
+          {"definition", "DC = (A_shadow - A_disk)/(A_specimen - A_disk), BS 5058 / ISO 9073-9; nodes = maxima of "
+                         "the rim radius r(phi) after 10 deg smoothing with prominence >= max(1 mm, 0.1 range)"}};
+}
+
+// The dimensionless stiffness ratio (membrane Eh over bending D, times the mean rest edge length squared) that
+// makes cloth stiff (../shared/FABRICS.md); per scene, from its first membrane and bending terms' material.
+double mean_edge_length(const TriangleMesh& rest, const MeshTopology& topology) {
+  double sum = 0.0;
+  for (const auto& e : topology.edges) sum += (rest.V.row(e[0]) - rest.V.row(e[1])).norm();
+  return topology.edges.empty() ? 0.0 : sum / topology.edges.size();
+}
+}  // namespace
+
+std::atomic<bool>& scene_stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, std::ostream& log) {
+  const auto t0 = Clock::now();
+  std::filesystem::create_directories(out_directory);
+  const std::string dir = (std::filesystem::path(out_directory) / "").string();
+  const std::unique_ptr<BuiltScene> built = build_scene(scene);
+  const BuiltScene& b = *built;
+  if (scene.outputs.obj) write_obj(dir + "rest.obj", b.rest);
+
+  const double edge = mean_edge_length(b.rest, b.topology);
+  nlohmann::json result{{"scene", scene.name},
+                        {"vertices", b.rest.num_vertices()},
+                        {"faces", b.rest.num_faces()},
+                        {"fixed_vertices", b.fixed_vertices.size()},
+                        {"free_dofs", b.dofs.num_free()},
+                        {"mean_edge_length_m", edge},
+                        {"stretch_bend_ratio",
+                         scene.material.youngs_modulus * scene.material.thickness /
+                             scene.material.bending_stiffness() * edge * edge},
+                        {"build_seconds", b.build_seconds}};
+  log << "scene '" << scene.name << "': " << b.rest.num_vertices() << " vertices, " << b.rest.num_faces()
+      << " faces, " << b.fixed_vertices.size() << " held, " << b.dofs.num_free() << " free DOFs\n";
+  for (const auto& term : b.objective.terms())
+    log << "  term " << term->name() << ": " << term->elements().num_elements << " elements of "
+        << term->elements().stencil_size << " vertices\n";
+  log << format("  dead loads: |f| = %.4g N; Eh/D * l^2 = %.3g (l = %.4g m, the mean edge)\n", b.load.norm(),
+                result["stretch_bend_ratio"].get<double>(), edge);
+
+  const ObjectiveFunction internal(b.objective);
+  const LoadScaledFunction total(internal, b.load, 1.0);
+  Eigen::VectorXd x = b.start;
+  std::string status;
+  bool usable = true;
+  scene_stop_requested() = false;
+  auto check_stop = [](const IterationRecord&) {
+    if (scene_stop_requested()) throw Interrupted{};
+  };
+
+  if (scene.static_solve) {
+    const StaticSpec& st = *scene.static_solve;
+    SolverOptions so = st.solver;
+    so.log = &log;
+    so.callback = check_stop;
+    log << "static solve (" << to_string(so.backend) << "), " << st.load_steps << " load step(s)\n";
+    try {
+      if (st.load_steps == 1) {
+        const SolverSummary s = solve_static(total, b.dofs, x, so);
+        log << s.report();
+        result["solver"] = summary_json(s);
+        status = to_string(s.status);
+        usable = s.usable;
+      } else {
+        Eigen::VectorXd last_good = x;
+        nlohmann::json steps = nlohmann::json::array();
+        so.log = nullptr;  // one line per load step instead
+        const auto points = load_stepping(internal, b.load, b.dofs, x, 1.0, st.load_steps, so,
+                                          [&](const EquilibriumPoint& p) {
+                                            if (p.converged) last_good = p.x;
+                                            log << format("  load step: lambda = %.4f, %3.0f Newton iterations, ",
+                                                          p.load_factor, p.iterations)
+                                                << to_string(p.status) << "\n";
+                                            steps.push_back({{"load_factor", p.load_factor},
+                                                             {"iterations", p.iterations},
+                                                             {"status", to_string(p.status)}});
+                                          });
+        result["load_steps"] = steps;
+        usable = !points.empty() && points.back().converged;
+        status = points.empty() ? "no steps" : to_string(points.back().status);
+        if (!usable) x = last_good;
+      }
+    } catch (const Interrupted&) {
+      status = "interrupted";
+      usable = false;
+    }
+    if (usable && st.stability) {
+      const StabilityReport r = check_stability(total, b.dofs, x);
+      log << "stability (" << r.method << "): " << r.message << "\n";
+      result["stability"] = {{"method", r.method}, {"eigenvalues_J_per_m2", r.eigenvalues}, {"saddle", r.saddle},
+                             {"message", r.message}};
+    }
+  } else {
+    const DynamicSpec& dy = *scene.dynamics;
+    if (!(scene.material.areal_density > 0.0))
+      throw ParameterError("integrator: dynamics needs material.areal_density > 0 (the masses)");
+    TimeIntegratorOptions to = dy.integrator;
+    to.newton.callback = check_stop;
+    TimeIntegrator integrator(total, b.dofs, b.masses, x, Eigen::VectorXd::Zero(x.size()), to);
+    std::unique_ptr<FrameWriter> writer;
+    if (scene.outputs.frames) writer = std::make_unique<FrameWriter>(dir + "frames", b.rest.F, scene.outputs.obj, scene.outputs.vtk);
+    if (writer) writer->write(0, integrator.positions(), integrator.velocities());
+    log << "dynamics (" << to_string(to.scheme) << ", dt = " << to.time_step << " s): " << dy.frames << " frames x "
+        << dy.steps_per_frame << " steps\n"
+        << "  frame     time [s]   potential [J]     kinetic [J]  newton-it  elapsed [s]  ETA [s]\n";
+    nlohmann::json frames = nlohmann::json::array();
+    const auto t_dyn = Clock::now();
+    status = "Converged";
+    for (int frame = 1; frame <= dy.frames && usable; ++frame) {
+      int iterations = 0;
+      for (int k = 0; k < dy.steps_per_frame && usable; ++k) {
+        SolverSummary s;
+        try {
+          s = integrator.step();
+        } catch (const Interrupted&) {
+          status = "interrupted", usable = false;
+          break;
+        }
+        iterations += s.iterations;
+        if (!s.usable) status = to_string(s.status), usable = false;
+      }
+      x = integrator.positions();
+      if (writer) writer->write(frame, integrator.positions(), integrator.velocities());
+      const double elapsed = seconds_since(t_dyn);
+      const double eta = elapsed / frame * (dy.frames - frame);
+      log << format("  %5.0f  %11.5f  %+.8e  %.8e", frame, integrator.time(), integrator.potential_energy(),
+                    integrator.kinetic_energy())
+          << format("  %9.0f  %11.2f  %7.1f\n", iterations, elapsed, eta);
+      frames.push_back({{"frame", frame}, {"time_s", integrator.time()},
+                        {"potential_J", integrator.potential_energy()},
+                        {"kinetic_J", integrator.kinetic_energy()}, {"newton_iterations", iterations}});
+    }
+    result["frames"] = frames;
+  }
+
+  // The outputs of the final (or last good) state.
+  Eigen::VectorXd g;
+  total.gradient(x, g);
+  for (int d : b.dofs.fixed_dofs()) g[d] = 0.0;  // reactions at supports are not residual forces
+  write_state(dir, b, scene, x, -g);
+  const std::vector<double> values = b.objective.term_values(x);
+  nlohmann::json energies;
+  for (std::size_t k = 0; k < values.size(); ++k) energies[b.objective.terms()[k]->name()] = values[k];
+  energies["dead_loads"] = -b.load.dot(x);
+  result["energies_J"] = energies;
+  result["residual_force_norm_N"] = g.norm();
+  result["terms"] = term_costs(b.objective, x);
+  if (scene.outputs.cusick) result["cusick"] = cusick_metrics(*scene.outputs.cusick, b, x);
+  result["status"] = status;
+  result["usable"] = usable;
+  result["seconds"] = seconds_since(t0);
+  std::ofstream(dir + "result.json") << result.dump(2) << "\n";
+  return result;
+}
+
+}  // namespace bendlab

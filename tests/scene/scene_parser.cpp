@@ -1,0 +1,114 @@
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/scene/scene_builder.hpp>
+#include <bendlab/scene/scene_parser.hpp>
+
+using namespace bendlab;
+using Catch::Matchers::Contains;
+
+namespace {
+// A small valid scene; tests splice one field into it.
+std::string scene_with(const std::string& extra, const std::string& energies = R"([{"model": "stvk"}])") {
+  return R"({"mesh": {"generator": "rectangle", "width": 0.1, "height": 0.1, "nx": 2, "ny": 2},
+             "energies": )" + energies + (extra.empty() ? "" : ", " + extra) + "}";
+}
+}  // namespace
+
+TEST_CASE("Scene parser: a minimal scene gets the documented defaults", "[scene]") {
+  const Scene s = parse_scene_text(scene_with(""));
+  CHECK(s.name == "scene");
+  CHECK(s.mesh.kind == MeshSpec::Kind::Rectangle);
+  CHECK(s.mesh.nx == 2);
+  REQUIRE(s.energies.size() == 1);
+  CHECK(s.energies[0].model == "stvk");
+  CHECK(s.material.youngs_modulus == Material{}.youngs_modulus);
+  REQUIRE(s.static_solve);
+  CHECK_FALSE(s.dynamics);
+  CHECK(s.static_solve->load_steps == 1);
+  CHECK(s.static_solve->solver.backend == SolverBackend::Newton);
+  CHECK_FALSE(s.loads.gravity);
+}
+
+TEST_CASE("Scene parser: per-term material and the KES bending-rigidity unit", "[scene]") {
+  const Scene s = parse_scene_text(scene_with(R"("material": {"bending_rigidity_kes": 0.059})",
+                                              R"([{"model": "stvk"}, {"model": "GH+03", "material": {"bending_stiffness": 2e-5}}])"));
+  // 1 gf cm²/cm = 9.80665e-3 N × 1e-4 m² / 1e-2 m = 9.80665e-5 N m (../shared/FABRICS.md, Units).
+  CHECK(s.material.bending_stiffness() == Approx(0.059 * 9.80665e-5).epsilon(1e-15));
+  CHECK(s.energies[0].material.bending_stiffness() == Approx(0.059 * 9.80665e-5).epsilon(1e-15));
+  CHECK(s.energies[1].material.bending_stiffness() == 2e-5);
+}
+
+TEST_CASE("Scene parser: errors name the field path, the bad value and the valid choices", "[scene]") {
+  auto error_of = [](const std::string& text) {
+    try {
+      parse_scene_text(text);
+    } catch (const ParameterError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of(scene_with("", R"([{"model": "stvk"}, {"model": "XX"}])")),
+             Contains("energies[1].model") && Contains("\"XX\"") && Contains("GH+03"));
+  CHECK_THAT(error_of(scene_with("", R"([{"model": "gravity"}])")), Contains("energies[0].model") && Contains("loads"));
+  CHECK_THAT(error_of(scene_with(R"("material": {"poisson_ratio": 0.5})")),
+             Contains("material.poisson_ratio") && Contains("0.5") && Contains("(-1, 0.5)"));
+  CHECK_THAT(error_of(scene_with(R"("material": {"thickness": 0})")), Contains("material.thickness"));
+  CHECK_THAT(error_of(scene_with(R"("material": {"thickness": "thin"})")),
+             Contains("material.thickness") && Contains("expected a number"));
+  CHECK_THAT(error_of(scene_with(R"("solver": {"backend": "magic"})")),
+             Contains("solver.backend") && Contains("nlopt-lbfgs"));
+  CHECK_THAT(error_of(scene_with(R"("solver": {"max_iteration": 10})")),
+             Contains("solver") && Contains("unknown key") && Contains("max_iteration") && Contains("max_iterations"));
+  CHECK_THAT(error_of(scene_with(R"("colour": "red")")), Contains("unknown key") && Contains("colour"));
+  CHECK_THAT(error_of(scene_with(R"("solver": {}, "integrator": {})")), Contains("not both"));
+  CHECK_THAT(error_of(scene_with(R"("material": {"bending_stiffness": 1e-5, "bending_rigidity_kes": 0.1})")),
+             Contains("not both"));
+  CHECK_THAT(error_of(scene_with(R"("loads": {"gravity": [0, -9.81]})")),
+             Contains("loads.gravity") && Contains("3 numbers"));
+  CHECK_THAT(error_of(scene_with(R"("integrator": {"dt": -0.1})")), Contains("integrator.dt"));
+  CHECK_THAT(error_of(R"({"energies": [{"model": "stvk"}]})"), Contains("mesh") && Contains("missing"));
+  CHECK_THAT(error_of(R"({"mesh": {"generator": "disk", "rings": 0}, "energies": [{"model": "stvk"}]})"),
+             Contains("mesh.rings") && Contains("[1, 2000]"));
+  CHECK_THAT(error_of(R"({"mesh": {"generator": "torus"}, "energies": [{"model": "stvk"}]})"),
+             Contains("mesh.generator") && Contains("disk"));
+  CHECK_THAT(error_of(scene_with("", "[]")), Contains("energies") && Contains("at least one"));
+  CHECK_THAT(error_of("{\"mesh\": "), Contains("not valid JSON"));
+  CHECK_THAT(error_of("[1, 2]"), Contains("expected a JSON object"));
+}
+
+TEST_CASE("Scene builder: only the named terms are built; supports and loads are checked against the mesh",
+          "[scene]") {
+  const Scene s = parse_scene_text(scene_with(R"("constraints": {"pins": [0, 2]}, "loads": {"gravity": [0, 0, -10]})",
+                                              R"([{"model": "stvk"}, {"model": "BW98"}])"));
+  const auto b = build_scene(s);
+  REQUIRE(b->objective.terms().size() == 2);
+  CHECK(b->objective.terms()[0]->name() == "stvk");
+  CHECK(b->objective.terms()[1]->name() == "BW98");
+  CHECK(b->fixed_vertices == std::vector<int>{0, 2});
+  CHECK(b->dofs.num_free() == 3 * (9 - 2));
+  // Gravity: Σ f_z = −g·ρ_A·area (default ρ_A = 0.2 kg/m², area 0.01 m²); no horizontal force.
+  double fz = 0.0, fxy = 0.0;
+  for (int v = 0; v < 9; ++v) fz += b->load[3 * v + 2], fxy += std::abs(b->load[3 * v]) + std::abs(b->load[3 * v + 1]);
+  CHECK(fz == Approx(-10.0 * 0.2 * 0.01).epsilon(1e-14));
+  CHECK(fxy == 0.0);
+
+  auto build_error = [](const std::string& text) {
+    try {
+      build_scene(parse_scene_text(text));
+    } catch (const ParameterError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(build_error(scene_with(R"("constraints": {"pins": [0, 9]})")),
+             Contains("constraints.pins[1]") && Contains("[0, 9)"));
+  CHECK_THAT(build_error(scene_with(R"("constraints": {"clamp_disks": [{"center": [5, 5], "radius": 0.01}]})")),
+             Contains("constraints.clamp_disks[0]"));
+  CHECK_THAT(build_error(R"({"mesh": {"generator": "disk", "radius": 0.1, "rings": 2}, "energies": [{"model": "EWS96"}]})"),
+             Contains("energies[0].model") && Contains("quad-grid"));
+  CHECK_THAT(build_error(scene_with(R"("loads": {"point_loads": [{"vertex": 12, "force": [0, 0, 1]}]})")),
+             Contains("loads.point_loads[0].vertex"));
+}
