@@ -65,10 +65,13 @@ struct LoadSpec {
   double pressure = 0.0;
 };
 
-/// The state the solve starts from: the rest state, plus an optional small random out-of-plane perturbation of
+/// The state the solve starts from: the rest state (or given positions), plus an optional small random out-of-plane perturbation of
 /// the free vertices that breaks the mesh's symmetry (a perfectly symmetric start can stay on a symmetric
 /// saddle: a Cusick drape from an exactly flat, exactly axisymmetric state has no reason to choose its folds).
 struct InitialStateSpec {
+  /// An OBJ file with the start positions (same vertex count and order as the mesh; its faces are ignored) —
+  /// e.g. a previous run's final.obj, to continue from it. Empty: the rest positions.
+  std::string positions_obj;
   double perturbation = 0.0;  ///< m: z += perturbation·u, u uniform in [−1, 1] per free vertex
   unsigned seed = 1;
 };

@@ -109,6 +109,13 @@ std::unique_ptr<BuiltScene> build_scene(const Scene& scene) {
   b->masses = scene.material.areal_density * lumped_masses(b->rest, 1.0);
   b->load = dead_load(scene.loads, b->rest, b->masses);
   b->start = as_dof_vector(b->rest.V);
+  if (!scene.initial_state.positions_obj.empty()) {
+    const TriangleMesh start = read_obj(scene.initial_state.positions_obj);
+    if (start.num_vertices() != b->rest.num_vertices())
+      throw ParameterError(detail::concat("initial_state.positions_obj: '", scene.initial_state.positions_obj, "' has ",
+                                          start.num_vertices(), " vertices, the mesh ", b->rest.num_vertices()));
+    b->start = as_dof_vector(start.V);
+  }
   if (scene.initial_state.perturbation > 0.0) {
     std::mt19937 rng(scene.initial_state.seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);

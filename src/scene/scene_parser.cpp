@@ -184,6 +184,10 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
   if (auto c = root.object("constraints")) scene.constraints = read_constraints(*c);
   if (auto l = root.object("loads")) scene.loads = read_loads(*l);
   if (auto i = root.object("initial_state")) {
+    const std::filesystem::path path = i->string("positions_obj", "");
+    if (!path.empty())
+      scene.initial_state.positions_obj =
+          path.is_absolute() ? path.string() : (std::filesystem::path(base_directory) / path).string();
     scene.initial_state.perturbation = i->number("perturbation", 0.0, 0.0, kInf);
     scene.initial_state.seed = static_cast<unsigned>(i->integer("seed", 1, 0, kMaxInt));
     i->finish();

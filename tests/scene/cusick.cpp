@@ -72,3 +72,29 @@ TEST_CASE("Cusick drape: the drape coefficient falls as the bending rigidity fal
     previous = dc;
   }
 }
+
+TEST_CASE("Cusick drape: every back end settles into the same drape from near it", "[scene][cusick]") {
+  // From the flat start the back ends follow different paths and can end in different stable drapes (measured:
+  // Newton DC 0.55 with 7 nodes, NLopt L-BFGS DC 0.78 with 2 nodes and 40 % more energy, both with a positive
+  // smallest Hessian eigenvalue; docs/scenes.md) — real fabrics have several stable drapes too. What must not
+  // depend on the back end is the equilibrium itself: started from Newton's drape perturbed by 0.1 mm, each back
+  // end must come back to it.
+  const std::string dir = scratch_directory("backend_reference");
+  std::ostringstream log;
+  const nlohmann::json reference = run_scene(cusick(10, 5.8e-6), dir, log);
+  REQUIRE(reference["usable"].get<bool>());
+  const double dc = reference["cusick"]["drape_coefficient"].get<double>();
+  for (const std::string backend : {"newton", "nlopt-lbfgs", "ceres-lbfgs"}) {
+    Scene s = cusick(10, 5.8e-6, backend);
+    s.initial_state.positions_obj = dir + "/final.obj";
+    s.initial_state.perturbation = 1e-4;
+    s.static_solve->solver.max_iterations = 20000;
+    const nlohmann::json r = run(s, "backend_" + backend);
+    INFO(backend << ": DC " << r["cusick"]["drape_coefficient"].get<double>() << " vs Newton " << dc);
+    // The gradient back ends stop at |g| ~ 1e-7 J/m; with the smallest stiffness ~1e-2 J/m² that leaves the
+    // positions within ~1e-5 m, which moves the shadow's 0.8 m outline by as much: ΔDC ~ 0.8·1e-5/0.045 ≈ 2e-4.
+    // 2e-3 allows a factor 10.
+    CHECK(r["cusick"]["drape_coefficient"].get<double>() == Approx(dc).margin(2e-3));
+    CHECK(r["cusick"]["nodes"].get<int>() == reference["cusick"]["nodes"].get<int>());
+  }
+}
