@@ -23,8 +23,10 @@ std::string to_string(ModelKind kind) {
   return "?";
 }
 
-const std::vector<ModelInfo>& model_registry() {
-  static const std::vector<ModelInfo> registry = {
+namespace {
+// The catalogue, built-in models first; register_model appends.
+std::vector<ModelInfo>& mutable_registry() {
+  static std::vector<ModelInfo> registry = {
       {"stvk", "StVK constant-strain triangle membrane (plane stress)", ModelKind::Membrane,
        "triangle (3 vertices)", "St. Venant-Kirchhoff material, e.g. Bonet & Wood, Nonlinear Continuum Mechanics",
        "E [Pa], nu [-], thickness h [m]; lambda = E nu/(1-nu^2), mu = E/(2(1+nu))", make_stvk_term},
@@ -73,6 +75,19 @@ const std::vector<ModelInfo>& model_registry() {
        "-", "areal density rho_A [kg/m^2]; g = (0, 0, -9.81) m/s^2", make_gravity_term},
   };
   return registry;
+}
+}  // namespace
+
+const std::vector<ModelInfo>& model_registry() { return mutable_registry(); }
+
+void register_model(ModelInfo model) {
+  if (model.id.empty() || !model.make)
+    throw ParameterError("register_model: a model needs a non-empty id and a factory (make)");
+  for (const ModelInfo& m : mutable_registry())
+    if (m.id == model.id)
+      throw ParameterError(detail::concat("register_model: the id '", model.id, "' is taken (", m.name,
+                                          "); choose another"));
+  mutable_registry().push_back(std::move(model));
 }
 
 const ModelInfo& find_model(const std::string& id) {

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// The catalogue of models: every energy the library has, by id, with what `bendlab models` prints and the
-/// factory that builds its term for a mesh. Adding a model is one entry in registry.cpp.
+/// factory that builds its term for a mesh. Adding a built-in model is one entry in registry.cpp; a user's model
+/// is added at run time with register_model.
 
 #include <functional>
 #include <memory>
@@ -28,6 +29,11 @@ struct ModelInfo {
 
 /// All models, in catalogue order.
 const std::vector<ModelInfo>& model_registry();
+
+/// Adds a model to the catalogue (a user's own energy, examples/custom_energy): afterwards find_model, scenes and
+/// the derivative checker know its id. Throws ParameterError for an empty id or factory, or an id already taken.
+/// Not thread-safe: register models before using the registry from several threads.
+void register_model(ModelInfo model);
 
 /// The model with this id; throws ParameterError listing the valid ids.
 const ModelInfo& find_model(const std::string& id);

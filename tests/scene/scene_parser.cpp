@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <bendlab/common/error.hpp>
+#include <bendlab/energies/registry.hpp>
 #include <bendlab/scene/scene_builder.hpp>
 #include <bendlab/scene/scene_parser.hpp>
 
@@ -111,4 +112,18 @@ TEST_CASE("Scene builder: only the named terms are built; supports and loads are
              Contains("energies[0].model") && Contains("quad-grid"));
   CHECK_THAT(build_error(scene_with(R"("loads": {"point_loads": [{"vertex": 12, "force": [0, 0, 1]}]})")),
              Contains("loads.point_loads[0].vertex"));
+}
+
+TEST_CASE("register_model: a user's model is valid in scenes; a taken id or an empty factory is refused",
+          "[scene]") {
+  ModelInfo copy = find_model("GH+03");
+  copy.id = "TEST-HINGE";
+  register_model(copy);
+  const Scene s = parse_scene_text(scene_with("", R"([{"model": "stvk"}, {"model": "TEST-HINGE"}])"));
+  const auto b = build_scene(s);
+  CHECK(b->objective.terms().size() == 2);
+  CHECK_THROWS_WITH(register_model(copy), Contains("TEST-HINGE") && Contains("taken"));
+  copy.id = "TEST-EMPTY";
+  copy.make = nullptr;
+  CHECK_THROWS_AS(register_model(copy), ParameterError);
 }
