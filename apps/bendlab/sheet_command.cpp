@@ -33,7 +33,7 @@ struct SheetOptions {
   std::string pattern = "regular";
   std::string bending = "GH+03";
   std::string backend = "newton";
-  std::string psd = "project";
+  std::string psd = "hybrid";
   std::string linear_solver = "cholmod-supernodal";
   int max_iterations = 500;
   double gradient_tolerance = 1e-8;
@@ -121,7 +121,10 @@ Command add_sheet_command(CLI::App& app) {
   command->add_option("--backend", o->backend,
                       "newton, nlopt-lbfgs, nlopt-tnewton, nlopt-mma, ceres-lbfgs, ceres-bfgs, ceres-ncg")
       ->capture_default_str();
-  command->add_option("--psd", o->psd, "Newton PSD handling: project or shift")->capture_default_str();
+  command->add_option("--psd", o->psd,
+                      "Newton PSD handling: hybrid (exact Hessian when positive definite, else project), project "
+                      "or shift")
+      ->capture_default_str();
   command->add_option("--linear-solver", o->linear_solver, "cholmod-simplicial, cholmod-supernodal, eigen-ldlt, cg")
       ->capture_default_str();
   command->add_option("--max-iterations", o->max_iterations, "iteration limit")->capture_default_str();

@@ -7,6 +7,7 @@ add_library(bendlab_energies
   core/material.cpp
   core/model.cpp
   core/objective.cpp
+  core/ring_term.cpp
   bending/hinge_rest.cpp
   bending/discrete_shells.cpp
   bending/baraff_witkin.cpp
@@ -17,11 +18,21 @@ add_library(bendlab_energies
   bending/eberhardt.cpp
   bending/eischen_bigliani.cpp
   bending/choi_ko.cpp
+  bending/etzmuss.cpp
+  bending/mean_curvature.cpp
+  bending/umbrella.cpp
   membrane/stvk_triangle.cpp
   external/gravity.cpp
+  external/obstacle.cpp
+  external/obstacle_barrier.cpp
+  external/end_moment.cpp
   calibration.cpp
   model_check.cpp
   robustness.cpp
   registry.cpp
 )
 target_link_libraries(bendlab_energies PUBLIC bendlab_mesh bendlab_options OpenMP::OpenMP_CXX)
+# One-ring models (core/ring_term.hpp): the nested-Jet variable vector of the valence-12 bucket is ~400 KB, above
+# Eigen's 128 KB compile-time check on fixed-size stack objects (the stack itself is large enough: 8 MB threads).
+set_source_files_properties(bending/etzmuss.cpp bending/mean_curvature.cpp bending/umbrella.cpp
+  PROPERTIES COMPILE_DEFINITIONS EIGEN_STACK_ALLOCATION_LIMIT=2097152)

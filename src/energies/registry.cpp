@@ -7,7 +7,10 @@
 #include <bendlab/energies/bending/discrete_shells.hpp>
 #include <bendlab/energies/bending/eberhardt.hpp>
 #include <bendlab/energies/bending/eischen_bigliani.hpp>
+#include <bendlab/energies/bending/etzmuss.hpp>
+#include <bendlab/energies/bending/mean_curvature.hpp>
 #include <bendlab/energies/bending/quadratic_bending.hpp>
+#include <bendlab/energies/bending/umbrella.hpp>
 #include <bendlab/energies/bending/volino.hpp>
 #include <bendlab/energies/external/gravity.hpp>
 #include <bendlab/energies/membrane/stvk_triangle.hpp>
@@ -44,6 +47,26 @@ std::vector<ModelInfo>& mutable_registry() {
        "D [N m], thickness h [m]; kappa = tan(theta/2)/d, d = c min(h0, h1), c = 1/3; "
        "kappa_max = 1/h [1/m] (tanh cap); k_v = 12 c^2 D [J] (exact on equilateral meshes)",
        make_volino_term},
+      {"EKS03", "FEM (rest cotangent) Laplacian projected onto the vertex normals, squared change",
+       ModelKind::Bending, "vertex one-ring (valence 2-12)",
+       "Etzmuss, Keckeisen & Strasser, A Fast Finite Element Solution for Cloth Modelling, Pacific Graphics 2003 "
+       "(reconstruction)",
+       "D [N m]; E = k/2 A (S - S_rest)^2 per vertex, S = n.(L x)/A (L rest cotangent stiffness, A barycentric "
+       "rest area), k = D [J]",
+       make_etzmuss_term},
+      {"MDSB03", "mean-curvature normal (cotangent, mixed Voronoi area), squared change of kappa1 + kappa2",
+       ModelKind::Bending, "vertex one-ring (valence 2-12)",
+       "Meyer, Desbrun, Schroeder & Barr, Discrete Differential-Geometry Operators for Triangulated 2-Manifolds, "
+       "VisMath 2002",
+       "D [N m]; E = k/2 A_M (S - S_rest)^2 per vertex, S = n.K (K current cotangent mean-curvature normal, rest "
+       "mixed area A_M), k = D [J]",
+       make_mean_curvature_term},
+      {"Tau95", "umbrella (uniform Laplacian) operator projected on the vertex normal, squared",
+       ModelKind::Bending, "vertex one-ring (valence 2-12)",
+       "Taubin, A Signal Processing Approach to Fair Surface Design, SIGGRAPH 1995",
+       "D [N m]; E = k/2 (U.n - u_rest)^2 per vertex, k = 8 sqrt(3) D / l^2 [J/m^2] with l the mean rest edge "
+       "length (exact on equilateral meshes; resolution dependent)",
+       make_umbrella_term},
       {"BWH+06", "Bergou et al. quadratic (isometric) bending, constant Hessian assembled once", ModelKind::Bending,
        "hinge (4 vertices)",
        "Bergou, Wardetzky, Harmon, Zorin & Grinspun, A Quadratic Bending Model for Inextensible Surfaces, SGP 2006",

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <bendlab/energies/core/material.hpp>
+#include <bendlab/energies/external/obstacle_barrier.hpp>
 #include <bendlab/mesh/generators.hpp>
 #include <bendlab/solvers/solver_options.hpp>
 #include <bendlab/solvers/time_integrator.hpp>
@@ -65,6 +66,13 @@ struct LoadSpec {
   double pressure = 0.0;
 };
 
+/// A rigid obstacle as a smooth contact barrier (energies/external/obstacle_barrier.hpp): the sheet's vertices
+/// stay outside it, and no solver step passes through it (Newton's step bound).
+struct ObstacleSpec {
+  Obstacle obstacle;
+  ObstacleBarrierOptions barrier;  ///< d̂, the stiffness scaling (|g| from loads.gravity when given)
+};
+
 /// The state the solve starts from: the rest state (or given positions), plus an optional small random out-of-plane perturbation of
 /// the free vertices that breaks the mesh's symmetry (a perfectly symmetric start can stay on a symmetric
 /// saddle: a Cusick drape from an exactly flat, exactly axisymmetric state has no reason to choose its folds).
@@ -109,6 +117,7 @@ struct Scene {
   std::vector<EnergySpec> energies;
   ConstraintSpec constraints;
   LoadSpec loads;
+  std::vector<ObstacleSpec> obstacles;
   InitialStateSpec initial_state;
   std::optional<StaticSpec> static_solve;  ///< exactly one of static_solve and dynamics is set
   std::optional<DynamicSpec> dynamics;

@@ -104,6 +104,14 @@ std::unique_ptr<BuiltScene> build_scene(const Scene& scene) {
     const ModelContext context{b->rest, b->topology, e.material, b->grid ? &*b->grid : nullptr};
     b->objective.add_term(model.make(context));
   }
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+    try {
+      b->objective.add_term(make_obstacle_term(scene.obstacles[k].obstacle, b->rest, scene.material,
+                                               scene.obstacles[k].barrier));
+    } catch (const ParameterError& e) {
+      throw ParameterError(detail::concat("obstacles[", k, "]: ", e.what()));
+    }
+  }
   b->fixed_vertices = fixed_vertices(scene.constraints, b->rest);
   b->dofs = DofMap(3 * b->rest.num_vertices(), vertex_dofs(b->fixed_vertices));
   b->masses = scene.material.areal_density * lumped_masses(b->rest, 1.0);

@@ -114,10 +114,10 @@ void read_solver_options(JsonObject& j, SolverOptions& o) {
   std::vector<std::string> backends;
   for (SolverBackend b : {SolverBackend::Newton, SolverBackend::NloptLbfgs, SolverBackend::NloptTruncatedNewton,
                           SolverBackend::NloptMma, SolverBackend::CeresLbfgs, SolverBackend::CeresBfgs,
-                          SolverBackend::CeresNonlinearCg})
+                          SolverBackend::CeresNonlinearCg, SolverBackend::CeresLevenbergMarquardt})
     backends.push_back(to_string(b));
   o.backend = solver_backend_from_string(j.string("backend", to_string(o.backend), backends));
-  o.psd = psd_strategy_from_string(j.string("psd", to_string(o.psd), {"project", "shift"}));
+  o.psd = psd_strategy_from_string(j.string("psd", to_string(o.psd), {"project", "shift", "hybrid"}));
   o.linear_solver.type = linear_solver_from_string(
       j.string("linear_solver", to_string(o.linear_solver.type),
                {"cholmod-simplicial", "cholmod-supernodal", "eigen-ldlt", "cg"}));
@@ -125,6 +125,42 @@ void read_solver_options(JsonObject& j, SolverOptions& o) {
   o.gradient_tolerance = j.number("gradient_tolerance", o.gradient_tolerance, 0.0, 1.0);
   o.absolute_gradient_tolerance = j.number("absolute_gradient_tolerance", o.absolute_gradient_tolerance, 0.0, kInf);
   o.max_step = j.number("max_step", o.max_step, 0.0, kInf);
+}
+
+ObstacleSpec read_obstacle(JsonObject j, const LoadSpec& loads) {
+  ObstacleSpec s;
+  const std::string type = j.string("type", std::nullopt, {"plane", "sphere", "box", "cylinder"});
+  // The fields first (their errors carry their paths), then the constructor's own checks (normal ≠ 0, min < max).
+  auto build = [&](auto make) {
+    try {
+      s.obstacle = make();
+    } catch (const ParameterError& e) {
+      j.fail("", e.what());
+    }
+  };
+  if (type == "plane") {
+    const Eigen::Vector3d point = j.vector("point", 3, std::nullopt), normal = j.vector("normal", 3, std::nullopt);
+    build([&] { return Obstacle(make_plane(point, normal)); });
+  } else if (type == "sphere") {
+    const Eigen::Vector3d center = j.vector("center", 3, std::nullopt);
+    const double radius = j.number("radius", std::nullopt, 0.0, kInf, true);
+    build([&] { return Obstacle(make_sphere(center, radius)); });
+  } else if (type == "box") {
+    const Eigen::Vector3d min = j.vector("min", 3, std::nullopt), max = j.vector("max", 3, std::nullopt);
+    build([&] { return Obstacle(make_box(min, max)); });
+  } else {
+    const Eigen::Vector3d point = j.vector("axis_point", 3, std::nullopt), axis = j.vector("axis", 3, std::nullopt);
+    const double radius = j.number("radius", std::nullopt, 0.0, kInf, true);
+    const double length = j.number("length", std::numeric_limits<double>::infinity(), 0.0, kInf, true);
+    build([&] { return Obstacle(make_cylinder(point, axis, radius, length)); });
+  }
+  ObstacleBarrierOptions& b = s.barrier;
+  b.activation_distance = j.number("activation_distance", b.activation_distance, 0.0, kInf, true);
+  b.stiffness_scale = j.number("stiffness_scale", b.stiffness_scale, 0.0, kInf, true);
+  if (const auto k = j.optional_number("stiffness", 0.0, kInf, true)) b.stiffness = *k;
+  if (loads.gravity && loads.gravity->norm() > 0.0) b.gravity = loads.gravity->norm();
+  j.finish();
+  return s;
 }
 
 StaticSpec read_static(JsonObject j) {
@@ -183,6 +219,7 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
   scene.energies = read_energies(root, scene.material);
   if (auto c = root.object("constraints")) scene.constraints = read_constraints(*c);
   if (auto l = root.object("loads")) scene.loads = read_loads(*l);
+  for (JsonObject o : root.objects("obstacles")) scene.obstacles.push_back(read_obstacle(o, scene.loads));
   if (auto i = root.object("initial_state")) {
     const std::filesystem::path path = i->string("positions_obj", "");
     if (!path.empty())

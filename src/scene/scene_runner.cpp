@@ -284,7 +284,11 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
   write_state(dir, b, scene, x, -g);
   const std::vector<double> values = b.objective.term_values(x);
   nlohmann::json energies;
-  for (std::size_t k = 0; k < values.size(); ++k) energies[b.objective.terms()[k]->name()] = values[k];
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    std::string key = b.objective.terms()[k]->name();
+    if (energies.contains(key)) key += detail::concat("#", k);  // two obstacles of one kind
+    energies[key] = values[k];
+  }
   energies["dead_loads"] = -b.load.dot(x);
   result["energies_J"] = energies;
   result["residual_force_norm_N"] = g.norm();

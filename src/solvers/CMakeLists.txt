@@ -16,6 +16,8 @@ add_library(bendlab_solvers
   newton.cpp
   nlopt_backend.cpp
   ceres_backend.cpp
+  ceres_lm_backend.cpp
+  clamp_motion.cpp
   static_solver.cpp
   time_integrator.cpp
   frame_writer.cpp

@@ -1,10 +1,18 @@
 #include <bendlab/solvers/energy_function.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <bendlab/common/error.hpp>
+#include <bendlab/energies/external/obstacle_barrier.hpp>
 
 namespace bendlab {
+
+double ObjectiveFunction::max_step(const Eigen::VectorXd& x, const Eigen::VectorXd& p) const {
+  double alpha = 1.0;
+  for (const auto& term : objective_.terms()) alpha = std::min(alpha, term_step_bound(*term, x, p));
+  return alpha;
+}
 
 LoadScaledFunction::LoadScaledFunction(const EnergyFunction& base, Eigen::VectorXd load, double load_factor)
     : base_(base), load_(std::move(load)), lambda_(load_factor) {

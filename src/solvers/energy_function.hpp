@@ -28,6 +28,11 @@ class EnergyFunction {
   /// for every x: keep h between calls so that only values are rewritten.
   virtual double hessian(const Eigen::VectorXd& x, Eigen::VectorXd& g, Eigen::SparseMatrix<double>& h,
                          const HessianOptions& options) const = 0;
+  /// A bound on the step from x along p (full DOF vectors, m): the largest α ∈ (0, 1] that a line search may
+  /// try, such that the path x + t·α·p, t ∈ [0, 1], stays feasible (e.g. no vertex passes through an obstacle,
+  /// which a barrier alone does not prevent: a long step can land on a feasible point behind it). Newton starts
+  /// its line search at this α. Default 1: no bound. A function that wraps another must forward it.
+  virtual double max_step(const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*p*/) const { return 1.0; }
 };
 
 /// An Objective as an EnergyFunction (a view: the objective must outlive it).
@@ -43,6 +48,9 @@ class ObjectiveFunction final : public EnergyFunction {
                  const HessianOptions& options) const override {
     return objective_.hessian(x, g, h, options);
   }
+  /// The smallest step bound of the objective's terms: every obstacle barrier term (obstacle_barrier.hpp,
+  /// obstacle_step_bound) bounds the step so that no vertex crosses its obstacle; other terms do not bound it.
+  double max_step(const Eigen::VectorXd& x, const Eigen::VectorXd& p) const override;
   const Objective& objective() const { return objective_; }
 
  private:
@@ -64,6 +72,9 @@ class LoadScaledFunction final : public EnergyFunction {
   double gradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) const override;
   double hessian(const Eigen::VectorXd& x, Eigen::VectorXd& g, Eigen::SparseMatrix<double>& h,
                  const HessianOptions& options) const override;
+  double max_step(const Eigen::VectorXd& x, const Eigen::VectorXd& p) const override {
+    return base_.max_step(x, p);  // a dead load never bounds a step
+  }
 
  private:
   const EnergyFunction& base_;

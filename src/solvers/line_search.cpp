@@ -1,5 +1,6 @@
 #include <bendlab/solvers/line_search.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <bendlab/common/error.hpp>
@@ -7,9 +8,10 @@
 namespace bendlab {
 
 LineSearchResult backtracking_armijo(const std::function<double(double)>& phi, double energy0, double slope,
-                                     double c1, double rho, int max_steps) {
+                                     double c1, double rho, int max_steps, double alpha_max) {
   LineSearchResult result;
-  double alpha = 1.0;
+  if (!(alpha_max > 0.0)) return result;
+  double alpha = std::min(1.0, alpha_max);
   for (int k = 0; k < max_steps; ++k, alpha *= rho) {
     double e;
     try {

@@ -31,13 +31,16 @@ SolverSummary newton_solve(const EnergyFunction& energy, const DofMap& dofs, Eig
   const auto t0 = Clock::now();
   SolverSummary s;
   s.backend = "newton";
-  const HessianOptions hessian_options{o.psd == PsdStrategy::ProjectElements};
+  // Hybrid: `exact` says whether the current hf is the exact Hessian; exact attempts back off after failures.
+  bool exact = o.psd == PsdStrategy::Hybrid;
+  int exact_wait = 0, exact_backoff = 1;
+  auto hessian_options = [&] { return HessianOptions{o.psd == PsdStrategy::ProjectElements || (o.psd == PsdStrategy::Hybrid && !exact)}; };
 
   Eigen::VectorXd g, gf, p, x_trial;
   Eigen::SparseMatrix<double> h, hf, a;
   double e = 0.0;
   auto evaluate = [&](const Eigen::VectorXd& at) {
-    e = energy.hessian(at, g, h, hessian_options);
+    e = energy.hessian(at, g, h, hessian_options());
     ++s.function_evaluations, ++s.gradient_evaluations, ++s.hessian_evaluations;
     dofs.restrict_matrix(h, hf);
     gf = dofs.restrict(g);
@@ -93,12 +96,24 @@ SolverSummary newton_solve(const EnergyFunction& energy, const DofMap& dofs, Eig
     // search along it. A failed line search means the quadratic model is poor (a nearly singular Hessian: the
     // step is far too long), so it also raises the shift, Levenberg style, before LineSearchFailed is declared.
     diagonal = diagonal_slots(hf);  // every iteration: an EnergyFunction may change its pattern
-    double diag_scale = 0.0;
-    for (int k : diagonal) diag_scale += std::abs(hf.valuePtr()[k]);
-    diag_scale = diagonal.empty() || diag_scale == 0.0 ? 1.0 : diag_scale / static_cast<double>(diagonal.size());
+    auto mean_abs_diagonal = [&] {  // s, the scale of the diagonal shift
+      double sum = 0.0;
+      for (int k : diagonal) sum += std::abs(hf.valuePtr()[k]);
+      return diagonal.empty() || sum == 0.0 ? 1.0 : sum / static_cast<double>(diagonal.size());
+    };
+    double diag_scale = mean_abs_diagonal();
     double mu = mu_last * o.shift_decrease;
     if (mu < o.shift_initial) mu = 0.0;
     auto raise_shift = [&] { mu = mu == 0.0 ? o.shift_initial : mu * o.shift_increase; };
+    auto fall_back_to_projection = [&] {  // hybrid: this iteration goes on with the projected Hessian at x
+      exact = false;
+      exact_wait = exact_backoff;
+      exact_backoff *= 2;
+      e = energy.hessian(x, g, h, hessian_options());
+      ++s.hessian_evaluations;
+      dofs.restrict_matrix(h, hf);
+      diag_scale = mean_abs_diagonal();
+    };
     double linear_seconds = 0.0;
     int linear_iterations = 0, evaluations = 0;
     LineSearchResult ls;
@@ -107,7 +122,17 @@ SolverSummary newton_solve(const EnergyFunction& energy, const DofMap& dofs, Eig
     for (;;) {
       const auto t_solve = Clock::now();
       bool solved = false;
-      while (mu <= o.shift_max) {
+      if (exact) {
+        // Hybrid: the exact Hessian, unshifted, or nothing — on failure fall back to the projected Hessian at x.
+        if (solver.factorize(hf) && solver.solve(-gf, p) && gf.dot(p) < 0.0) {
+          solved = true;
+          linear_iterations = solver.last_iterations();
+          exact_backoff = 1;
+        } else {
+          fall_back_to_projection();
+        }
+      }
+      while (!solved && mu <= o.shift_max) {
         a = hf;
         if (mu > 0.0)
           for (int k : diagonal) a.valuePtr()[k] += mu * diag_scale;
@@ -158,10 +183,14 @@ SolverSummary newton_solve(const EnergyFunction& energy, const DofMap& dofs, Eig
             x_trial = x + alpha * step;
             return energy.value(x_trial);
           },
-          e, slope, o.armijo_c1, o.backtrack_factor, o.max_line_search_steps);
+          e, slope, o.armijo_c1, o.backtrack_factor, o.max_line_search_steps, energy.max_step(x, step));
       evaluations += ls.evaluations;
       s.function_evaluations += ls.evaluations;
       if (ls.success) break;
+      if (exact) {  // the exact model's step is poor here: retry this iteration projected
+        fall_back_to_projection();
+        continue;
+      }
       raise_shift();
       if (mu > o.shift_max) {
         s.status = SolverStatus::LineSearchFailed;
@@ -175,10 +204,11 @@ SolverSummary newton_solve(const EnergyFunction& energy, const DofMap& dofs, Eig
     s.linear_solver_seconds += linear_seconds;
     if (stop) break;
     mu_last = mu;
-    std::string psd_fix = o.psd == PsdStrategy::ProjectElements ? "projected" : "none";
+    std::string psd_fix = exact ? "exact" : o.psd == PsdStrategy::DiagonalShift ? "none" : "projected";
+    if (o.psd == PsdStrategy::Hybrid && !exact && --exact_wait <= 0) exact = true;  // try exact at the next x
     if (mu > 0.0) {
       char buf[64];
-      std::snprintf(buf, sizeof buf, "%sshift %.1e", o.psd == PsdStrategy::ProjectElements ? "projected+" : "", mu);
+      std::snprintf(buf, sizeof buf, "%sshift %.1e", o.psd == PsdStrategy::DiagonalShift ? "" : "projected+", mu);
       psd_fix = buf;
     }
     const Eigen::VectorXd x_previous = x;

@@ -10,7 +10,10 @@ namespace {
 constexpr SolverBackend kBackends[] = {SolverBackend::Newton,    SolverBackend::NloptLbfgs,
                                        SolverBackend::NloptTruncatedNewton, SolverBackend::NloptMma,
                                        SolverBackend::CeresLbfgs, SolverBackend::CeresBfgs,
-                                       SolverBackend::CeresNonlinearCg};
+                                       SolverBackend::CeresNonlinearCg, SolverBackend::CeresLevenbergMarquardt};
+constexpr LeastSquaresLinearSolver kLeastSquaresSolvers[] = {LeastSquaresLinearSolver::SparseNormalCholesky,
+                                                             LeastSquaresLinearSolver::Cgnr,
+                                                             LeastSquaresLinearSolver::DenseQr};
 
 void require(bool ok, const char* field, double value, const char* range) {
   if (!ok) throw ParameterError(detail::concat("SolverOptions::", field, " = ", value, " must be ", range));
@@ -26,27 +29,55 @@ std::string to_string(SolverBackend backend) {
     case SolverBackend::CeresLbfgs: return "ceres-lbfgs";
     case SolverBackend::CeresBfgs: return "ceres-bfgs";
     case SolverBackend::CeresNonlinearCg: return "ceres-ncg";
+    case SolverBackend::CeresLevenbergMarquardt: return "ceres-lm";
   }
   return "?";
 }
 
-SolverBackend solver_backend_from_string(const std::string& name) {
+namespace {
+// The value of `values` whose to_string is `name`; ParameterError listing every valid name otherwise.
+template <class Enum, std::size_t N>
+Enum from_name(const Enum (&values)[N], const std::string& name, const char* what) {
   std::string valid;
-  for (SolverBackend b : kBackends) {
-    if (to_string(b) == name) return b;
-    valid += (valid.empty() ? "" : ", ") + to_string(b);
+  for (Enum v : values) {
+    if (to_string(v) == name) return v;
+    valid += (valid.empty() ? "" : ", ") + to_string(v);
   }
-  throw ParameterError(detail::concat("solver back end '", name, "' unknown; valid: ", valid));
+  throw ParameterError(detail::concat(what, " '", name, "' unknown; valid: ", valid));
+}
+}  // namespace
+
+SolverBackend solver_backend_from_string(const std::string& name) {
+  return from_name(kBackends, name, "solver back end");
+}
+
+std::string to_string(LeastSquaresLinearSolver solver) {
+  switch (solver) {
+    case LeastSquaresLinearSolver::SparseNormalCholesky: return "sparse-normal-cholesky";
+    case LeastSquaresLinearSolver::Cgnr: return "cgnr";
+    case LeastSquaresLinearSolver::DenseQr: return "dense-qr";
+  }
+  return "?";
+}
+
+LeastSquaresLinearSolver least_squares_linear_solver_from_string(const std::string& name) {
+  return from_name(kLeastSquaresSolvers, name, "least-squares linear solver");
 }
 
 std::string to_string(PsdStrategy strategy) {
-  return strategy == PsdStrategy::ProjectElements ? "project" : "shift";
+  switch (strategy) {
+    case PsdStrategy::ProjectElements: return "project";
+    case PsdStrategy::DiagonalShift: return "shift";
+    case PsdStrategy::Hybrid: return "hybrid";
+  }
+  return "?";
 }
 
 PsdStrategy psd_strategy_from_string(const std::string& name) {
   if (name == "project") return PsdStrategy::ProjectElements;
   if (name == "shift") return PsdStrategy::DiagonalShift;
-  throw ParameterError(detail::concat("PSD strategy '", name, "' unknown; valid: project, shift"));
+  if (name == "hybrid") return PsdStrategy::Hybrid;
+  throw ParameterError(detail::concat("PSD strategy '", name, "' unknown; valid: project, shift, hybrid"));
 }
 
 void SolverOptions::validate() const {
@@ -68,6 +99,9 @@ void SolverOptions::validate() const {
   require(max_line_search_steps >= 1, "max_line_search_steps", max_line_search_steps, ">= 1");
   require(max_step >= 0.0 && std::isfinite(max_step), "max_step", max_step, "finite and >= 0 (0 = off)");
   require(lbfgs_memory >= 1, "lbfgs_memory", lbfgs_memory, ">= 1");
+  require(lm_initial_trust_region_radius > 0.0 && std::isfinite(lm_initial_trust_region_radius),
+          "lm_initial_trust_region_radius", lm_initial_trust_region_radius, "finite and > 0");
+  require(lm_num_threads >= 1, "lm_num_threads", lm_num_threads, ">= 1");
   try {
     linear_solver.validate();
   } catch (const ParameterError& e) {

@@ -21,6 +21,9 @@ enum class SolverBackend {
   CeresLbfgs,            ///< "ceres-lbfgs": ceres::GradientProblemSolver, LBFGS directions, Wolfe line search
   CeresBfgs,             ///< "ceres-bfgs": same with dense BFGS (O(n²) memory: small problems only)
   CeresNonlinearCg,      ///< "ceres-ncg": same with nonlinear conjugate gradients (Fletcher–Reeves)
+  /// "ceres-lm": ceres::Solver, trust-region Levenberg–Marquardt on the residuals of a sum-of-squares problem
+  /// (every term ½|r|²; refused otherwise) — ceres_lm_backend.hpp
+  CeresLevenbergMarquardt,
 };
 
 /// The names listed above.
@@ -39,10 +42,27 @@ enum class PsdStrategy {
   /// the last successful μ times shift_decrease), and grows by shift_increase until the factorization succeeds
   /// (positive definite) and the step is a descent direction.
   DiagonalShift,
+  /// "hybrid": the exact Hessian whenever its factorization succeeds unshifted (positive definite) and gives a
+  /// descent direction — Newton's quadratic convergence near a minimum, where element projection alone converges
+  /// only linearly (it discards the negative curvature of stretched-and-bent elements that the sum does not
+  /// have) — and "project" otherwise, for that iteration. After a failed exact attempt the next one is tried
+  /// after 1, 2, 4, … projected iterations (doubling per failure, reset by a success), so that far from a
+  /// minimum at most O(log n) assemblies are wasted.
+  Hybrid,
 };
 
 std::string to_string(PsdStrategy strategy);  ///< "project", "shift"
 PsdStrategy psd_strategy_from_string(const std::string& name);
+
+/// The linear solver of each Levenberg–Marquardt step (J_ffᵀJ_ff + D)δ = −J_ffᵀr (Ceres' LinearSolverType).
+enum class LeastSquaresLinearSolver {
+  SparseNormalCholesky,  ///< "sparse-normal-cholesky": SuiteSparse (CHOLMOD) Cholesky of the normal equations
+  Cgnr,                  ///< "cgnr": conjugate gradients on the normal equations, Jacobi preconditioner
+  DenseQr,               ///< "dense-qr": dense QR of J (small problems only: O(n²) memory)
+};
+
+std::string to_string(LeastSquaresLinearSolver solver);  ///< the names above
+LeastSquaresLinearSolver least_squares_linear_solver_from_string(const std::string& name);
 
 struct SolverOptions {
   // ---- all back ends -------------------------------------------------------------------------------------
@@ -71,9 +91,11 @@ struct SolverOptions {
   std::function<void(const IterationRecord&)> callback;
 
   // ---- Newton only ---------------------------------------------------------------------------------------
-  /// Default ProjectElements (robust from flat and buckled states; the exact Hessian is still available for the
-  /// stability check).
-  PsdStrategy psd = PsdStrategy::ProjectElements;
+  /// Default Hybrid: element projection where the energy is non-convex (robust from flat and buckled states),
+  /// the exact Hessian once it is positive definite — measured on the Cusick drape (docs/scenes.md): 132
+  /// iterations instead of 259 at 1261 vertices, the same equilibrium to the last digit of the drape
+  /// coefficient, and a quadratic instead of a linear tail.
+  PsdStrategy psd = PsdStrategy::Hybrid;
   /// First nonzero μ of the shift τ = μ·mean|diag H_ff| when the factorization fails. Default 1e-8.
   double shift_initial = 1e-8;
   /// μ ← shift_increase·μ after each failed factorization (or non-descent step). Default 10.
@@ -100,6 +122,17 @@ struct SolverOptions {
   // ---- gradient back ends (NLopt, Ceres) -------------------------------------------------------------------
   /// Corrections kept by L-BFGS (NLopt vector storage, Ceres max_lbfgs_rank). Default 10.
   int lbfgs_memory = 10;
+
+  // ---- ceres-lm only (Ceres' trust-region Levenberg–Marquardt; its other options keep Ceres' defaults) ----
+  /// Linear solver of the LM step. Default SparseNormalCholesky (SuiteSparse, as Debian's Ceres 2.1 is built).
+  LeastSquaresLinearSolver lm_linear_solver = LeastSquaresLinearSolver::SparseNormalCholesky;
+  /// Initial trust-region radius Δ0 (Ceres: the LM damping starts at μ = 1/Δ0 on the Jacobi-scaled problem).
+  /// Default 1e4 (Ceres' default).
+  double lm_initial_trust_region_radius = 1e4;
+  /// Threads Ceres evaluates residual blocks and the normal equations with. Default 1: Ceres' multi-threaded
+  /// cost summation is not guaranteed to be reduced in a fixed order, and bendlab's results must not depend on
+  /// the thread count (the element kernels themselves are thread-safe: raise it for speed).
+  int lm_num_threads = 1;
 
   /// Throws ParameterError naming the first field outside its valid range, and the range.
   void validate() const;

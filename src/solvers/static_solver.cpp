@@ -1,6 +1,7 @@
 #include <bendlab/solvers/static_solver.hpp>
 
 #include <bendlab/solvers/ceres_backend.hpp>
+#include <bendlab/solvers/ceres_lm_backend.hpp>
 #include <bendlab/solvers/newton.hpp>
 #include <bendlab/solvers/nlopt_backend.hpp>
 
@@ -16,6 +17,7 @@ SolverSummary solve_static(const EnergyFunction& energy, const DofMap& dofs, Eig
     case SolverBackend::CeresLbfgs:
     case SolverBackend::CeresBfgs:
     case SolverBackend::CeresNonlinearCg: return ceres_solve(energy, dofs, x, options);
+    case SolverBackend::CeresLevenbergMarquardt: return ceres_lm_solve(energy, dofs, x, options);
   }
   return newton_solve(energy, dofs, x, options);
 }

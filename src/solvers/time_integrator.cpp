@@ -56,6 +56,8 @@ class IncrementalPotential final : public EnergyFunction {
       : e_(e), mass_(mass), x_tilde_(x_tilde), x_hat_(x_hat), c_m_(c_m), c_d_(c_d), alpha_(alpha), beta_(beta),
         k_(k) {}
   int num_dofs() const override { return e_.num_dofs(); }
+  // Inertia and damping are quadratic (no feasibility limit): the obstacles' step bound is E's.
+  double max_step(const Eigen::VectorXd& x, const Eigen::VectorXd& p) const override { return e_.max_step(x, p); }
   double value(const Eigen::VectorXd& x) const override {
     const double e = e_.value(x);
     return e + extra(x);
@@ -150,9 +152,13 @@ SolverSummary TimeIntegrator::implicit_step(bool bdf2) {
   }
   const IncrementalPotential potential(energy_, mass_, x_tilde, c_m, x_hat, c_d, options_.rayleigh_mass,
                                        options_.rayleigh_stiffness, &k);
-  // Start from the inertial prediction x̃ (exact for a free fall), the fixed DOFs at their prescribed values.
+  // Start from the inertial prediction x̃ (exact for a free fall), the fixed DOFs at their prescribed values —
+  // but no further along x_n → x̃ than the obstacles allow: x̃ itself may lie behind one (a fast fall onto a
+  // table), and Newton, which never steps through an obstacle, would then start on the wrong side of it.
   Eigen::VectorXd x = x_;
   dofs_.scatter(dofs_.restrict(x_tilde), x);
+  const double alpha = potential.max_step(x_, x - x_);
+  if (alpha < 1.0) x = x_ + alpha * (x - x_);
   SolverSummary summary = newton_solve(potential, dofs_, x, options_.newton);
   if (!summary.usable) {
     // x̃ itself could not be evaluated: retry from the current state, which could.

@@ -11,7 +11,11 @@ bendlab_add_test_binary(test_energies
   bending/eberhardt.cpp
   bending/eischen_bigliani.cpp
   bending/choi_ko.cpp
+  bending/etzmuss.cpp
+  bending/mean_curvature.cpp
+  bending/umbrella.cpp
   external/gravity.cpp
+  external/obstacles.cpp
   robustness.cpp
 )
 target_link_libraries(test_energies PRIVATE bendlab_energies)

@@ -80,7 +80,7 @@ TEST_CASE("Scene parser: errors name the field path, the bad value and the valid
   CHECK_THAT(error_of("[1, 2]"), Contains("expected a JSON object"));
 }
 
-TEST_CASE("Scene builder: only the named terms are built; supports and loads are checked against the mesh",
+TEST_CASE("Scene builder: only the named terms are built - supports and loads are checked against the mesh",
           "[scene]") {
   const Scene s = parse_scene_text(scene_with(R"("constraints": {"pins": [0, 2]}, "loads": {"gravity": [0, 0, -10]})",
                                               R"([{"model": "stvk"}, {"model": "BW98"}])"));
@@ -114,7 +114,7 @@ TEST_CASE("Scene builder: only the named terms are built; supports and loads are
              Contains("loads.point_loads[0].vertex"));
 }
 
-TEST_CASE("register_model: a user's model is valid in scenes; a taken id or an empty factory is refused",
+TEST_CASE("register_model: a user's model is valid in scenes - a taken id or an empty factory is refused",
           "[scene]") {
   ModelInfo copy = find_model("GH+03");
   copy.id = "TEST-HINGE";

@@ -6,6 +6,9 @@ bendlab_add_test_binary(test_solvers
   stability.cpp
   time_integrator.cpp
   continuation.cpp
+  contact.cpp
+  ceres_lm.cpp
+  clamp_motion.cpp
 )
 target_link_libraries(test_solvers PRIVATE bendlab_solvers)
 target_include_directories(test_solvers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

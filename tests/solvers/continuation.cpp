@@ -3,49 +3,49 @@
 
 #include <catch2/catch.hpp>
 
-#include <bendlab/energies/core/term.hpp>
+#include <bendlab/energies/external/end_moment.hpp>
 #include <bendlab/solvers/continuation.hpp>
 #include <bendlab/solvers/newton.hpp>
 #include <bendlab/solvers/stability.hpp>
 
+#include "../energies/test_support.hpp"
 #include "test_support.hpp"
 
 using namespace bendlab;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-
-// A conservative end moment: E = −w·M·θ(d), θ the angle of the segment d = x1 − x0 in the xz-plane, measured
-// from +x towards +z (so M > 0 curls the strip up). θ is taken relative to a reference angle θ_ref that the
-// load stepping moves along (θ = θ_ref + atan2 of d in the frame rotated by θ_ref), so that the end can turn
-// through 2π without meeting atan2's branch cut. M and θ_ref are shared by all end segments (one state).
-struct EndMoment {
-  using Variables = EdgeVectorsFromFirst<2>;
-  struct State {
-    double moment = 0.0;           // N·m
-    double reference_angle = 0.0;  // rad
-  };
-  struct Params {
-    std::shared_ptr<State> state;
-    double weight;  // this segment's share of M
-  };
-  struct Rest {};
-  static Rest make_rest(const Eigen::Matrix<double, 6, 1>&, const Params&) { return {}; }
-  template <class T>
-  static T energy(const Eigen::Matrix<T, 3, 1>& d, const Rest&, const Params& p) {
-    const double c = std::cos(p.state->reference_angle), s = std::sin(p.state->reference_angle);
-    const T along = c * d[0] + s * d[2];
-    const T across = c * d[2] - s * d[0];
-    return (-p.weight * p.state->moment) * (atan2(across, along) + p.state->reference_angle);
-  }
-};
-
-double segment_angle(const Eigen::VectorXd& x, int a, int b, double reference) {
-  const double dx = x[3 * b] - x[3 * a], dz = x[3 * b + 2] - x[3 * a + 2];
-  const double c = std::cos(reference), s = std::sin(reference);
-  return reference + std::atan2(c * dz - s * dx, c * dx + s * dz);
-}
 }  // namespace
+
+TEST_CASE("EndMoment: E = -w M theta through 2 pi with a reference angle - derivatives pass the Taylor tests",
+          "[solvers][energies]") {
+  auto state = std::make_shared<EndMomentState>();
+  state->moment = 0.3;  // N·m
+  // The plane spanned by a = (1, 1, 0)/√2 and b = z: θ measured from a towards z.
+  const EndMoment::Params params{state, 0.25, Eigen::Vector3d(1.0, 1.0, 0.0).normalized(), Eigen::Vector3d::UnitZ()};
+  const Objective one = test::single_element_objective<EndMoment>(Eigen::VectorXd::Zero(6), params);
+  for (const double theta : {0.4, 2.5, 4.0, 6.0, 7.5}) {  // through the atan2 cut at π and past 2π
+    state->reference_angle = theta - 0.3;                 // within π of θ, as a load stepping leaves it
+    Eigen::VectorXd x(6);
+    x.head<3>() = Eigen::Vector3d(0.2, -0.1, 0.05);
+    x.tail<3>() = x.head<3>() + 0.7 * (std::cos(theta) * params.along + std::sin(theta) * params.across);
+    // Closed form: the work −w·M·θ of the constant moment; round-off of atan2 and the projections, a few ε.
+    CHECK(one.value(x) == Approx(-0.25 * 0.3 * theta).epsilon(1e-14));
+    CHECK(end_moment_angle(x, 0, 1, params) == Approx(theta).epsilon(1e-14));
+    // An out-of-plane component does no work: only the in-plane turn counts.
+    Eigen::VectorXd lifted = x;
+    lifted.tail<3>() += 0.3 * params.along.cross(params.across);
+    CHECK(one.value(lifted) == Approx(one.value(x)).epsilon(1e-14));
+    test::require_derivatives_pass(one, x);
+  }
+  // Errors: a null state, non-orthonormal directions.
+  CHECK_THROWS_AS(test::single_element_objective<EndMoment>(Eigen::VectorXd::Zero(6), EndMoment::Params{}),
+                  MeshError);  // the Term names the element; the cause is the parameter
+  EndMoment::Params skew = params;
+  skew.across = Eigen::Vector3d(1.0, 0.0, 1.0).normalized();
+  CHECK_THROWS_WITH(test::single_element_objective<EndMoment>(Eigen::VectorXd::Zero(6), skew),
+                    Catch::Matchers::Contains("orthonormal"));
+}
 
 TEST_CASE("Load stepping: a cantilever strip under an end moment rolls up into a full circle (GH+03)",
           "[solvers]") {
@@ -64,17 +64,16 @@ TEST_CASE("Load stepping: a cantilever strip under an end moment rolls up into a
   Objective objective(mesh.num_vertices());
   objective.add_term(find_model("stvk").make(context));
   objective.add_term(find_model("GH+03").make(context));
-  auto state = std::make_shared<EndMoment::State>();
+  auto state = std::make_shared<EndMomentState>();
   std::vector<std::array<int, 2>> inner, edge;
   for (int j = 0; j < rows; ++j)
     (j == 0 || j == rows - 1 ? edge : inner).push_back({j * (nx + 1) + nx - 1, j * (nx + 1) + nx});
   const Eigen::VectorXd rest = as_dof_vector(mesh.V);
   // Trapezoidal shares across the width (the end is a line, its two edge rows carry half): Σ = 1.
   if (!inner.empty())
-    objective.add_term(std::make_unique<Term<EndMoment>>("moment", inner, rest,
-                                                          EndMoment::Params{state, 1.0 / (rows - 1)}));
-  objective.add_term(std::make_unique<Term<EndMoment>>("moment-edge", edge, rest,
-                                                        EndMoment::Params{state, 0.5 / (rows - 1)}));
+    objective.add_term(make_end_moment_term("moment", inner, rest, EndMoment::Params{state, 1.0 / (rows - 1)}));
+  const EndMoment::Params edge_params{state, 0.5 / (rows - 1)};  // a = +x, b = +z: M > 0 curls the strip up
+  objective.add_term(make_end_moment_term("moment-edge", edge, rest, edge_params));
   // Clamp: the first two columns of nodes (the hinge models need two rows held to fix the slope).
   std::vector<int> clamped;
   for (int j = 0; j < rows; ++j) clamped.push_back(j * (nx + 1)), clamped.push_back(j * (nx + 1) + 1);
@@ -94,7 +93,7 @@ TEST_CASE("Load stepping: a cantilever strip under an end moment rolls up into a
   SolverOptions exact;
   exact.psd = PsdStrategy::DiagonalShift;
   REQUIRE(newton_solve(f, dofs, x, exact).converged());
-  const double ei = state->moment * length / segment_angle(x, before_tip, tip, 0.0);
+  const double ei = state->moment * length / end_moment_angle(x, before_tip, tip, edge_params);
   UNSCOPED_INFO("EI_eff = " << ei << " N m^2, D b = " << ei_nominal << ", ratio " << ei / ei_nominal);
   // Equilateral GH+03 is calibrated to D on cylinders (docs/models.md); a single row of triangles has no hinges
   // along its two boundary edges and measures EI_eff = 0.90 D·b; the shape checks below use the measured EI_eff.
@@ -122,7 +121,7 @@ TEST_CASE("Load stepping: a cantilever strip under an end moment rolls up into a
     const SolverSummary s = newton_solve(f, dofs, x, o);
     INFO("step " << k << ": " << s.report());
     REQUIRE(s.converged());
-    const double theta = segment_angle(x, before_tip, tip, state->reference_angle);
+    const double theta = end_moment_angle(x, before_tip, tip, edge_params);  // relative to θ_ref
     state->reference_angle = theta;
     // Closed form (Sze, Liu & Lo 2004; ../shared/BENCHMARKS.md): −u = L(1 − sin φ/φ), w = L(1 − cos φ)/φ.
     const double u = x[3 * tip] - (clamp_point[0] + length), w = x[3 * tip + 2];
@@ -140,7 +139,7 @@ TEST_CASE("Load stepping: a cantilever strip under an end moment rolls up into a
   CHECK((x.segment<3>(3 * tip) - clamp_point).norm() < 0.03 * length);
 }
 
-TEST_CASE("Arc-length continuation follows a shallow arch through its limit point; load stepping jumps",
+TEST_CASE("Arc-length continuation follows a shallow arch through its limit point - load stepping jumps",
           "[solvers]") {
   // A pinned shallow arch: strip 0.2 m × 0.02 m (40 × 2 cells), rest shape z = H sin(πx/L), rise H = 10 h/√12
   // (10 radii of gyration of the thickness h), both ends pinned, a uniform downward load λ·q.

@@ -7,7 +7,7 @@
 
 using namespace bendlab;
 
-TEST_CASE("check_stability: a hanging drape is a minimum; the same sheet balanced upside down is a saddle",
+TEST_CASE("check_stability: a hanging drape is a minimum - the same sheet balanced upside down is a saddle",
           "[solvers]") {
   Material m;
   m.youngs_modulus = 2e4;

@@ -68,7 +68,7 @@ TEST_CASE("solve_static: Newton, NLopt and Ceres back ends reach the same drape"
   CHECK_FALSE(log.str().empty());
 }
 
-TEST_CASE("solve_static: NaN start is a NumericalError for every back end; bad names list the valid ones",
+TEST_CASE("solve_static: NaN start is a NumericalError for every back end - bad names list the valid ones",
           "[solvers]") {
   Drape drape;
   const ObjectiveFunction f(*drape.p.total);

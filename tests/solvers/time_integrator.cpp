@@ -41,7 +41,7 @@ TEST_CASE("lumped_masses: vertex masses sum to the sheet's mass", "[solvers]") {
   CHECK_THROWS_WITH(lumped_masses(mesh, 0.0), Catch::Contains("areal_density"));
 }
 
-TEST_CASE("Backward Euler: an undamped swinging sheet loses total energy monotonically; BDF2 loses less",
+TEST_CASE("Backward Euler: an undamped swinging sheet loses total energy monotonically - BDF2 loses less",
           "[solvers]") {
   Swing swing;
   const ObjectiveFunction f(*swing.p.total);
@@ -74,7 +74,7 @@ TEST_CASE("Backward Euler: an undamped swinging sheet loses total energy monoton
   CHECK(bdf2_loss < be_loss);  // second order: less numerical dissipation
 }
 
-TEST_CASE("Symplectic Euler blows up above its stability limit; backward Euler stays bounded there",
+TEST_CASE("Symplectic Euler blows up above its stability limit - backward Euler stays bounded there",
           "[solvers]") {
   Swing swing;
   const ObjectiveFunction f(*swing.p.total);

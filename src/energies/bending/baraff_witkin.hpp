@@ -18,6 +18,7 @@
 
 #include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
+#include <bendlab/energies/core/residual_evaluator.hpp>
 #include <bendlab/energies/core/variables.hpp>
 
 namespace bendlab {
@@ -36,11 +37,22 @@ struct BaraffWitkinBending {
 
   static Rest make_rest(const Eigen::Matrix<double, 12, 1>& x, const Params&);
 
-  /// y = (e, a, b) = (x1 − x0, x2 − x0, x3 − x0).
+  /// Sum of squares (core/residual_evaluator.hpp): E_e = ½ r², one residual r = √k·(θ − θ̄) (√J), θ − θ̄
+  /// wrapped into (−π, π] (so r jumps by 2π√k where a fold crosses ±π; r² does not). y = (e, a, b) =
+  /// (x1 − x0, x2 − x0, x3 − x0).
+  static constexpr int kNumResiduals = 1;
+
+  template <class T>
+  static void residuals(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p, T* r) {
+    const T theta = hinge_angle<T>(y.template segment<3>(0), y.template segment<3>(3), y.template segment<3>(6));
+    r[0] = std::sqrt(p.k) * wrap_angle(theta - rest.rest_angle);
+  }
+
   template <class T>
   static T energy(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p) {
-    const T theta = hinge_angle<T>(y.template segment<3>(0), y.template segment<3>(3), y.template segment<3>(6));
-    return (0.5 * p.k) * square(wrap_angle(theta - rest.rest_angle));
+    T r[kNumResiduals];
+    residuals<T>(y, rest, p, r);
+    return half_squared_norm<kNumResiduals>(r);
   }
 };
 

@@ -18,6 +18,7 @@
 
 #include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
+#include <bendlab/energies/core/residual_evaluator.hpp>
 #include <bendlab/energies/core/variables.hpp>
 
 namespace bendlab {
@@ -37,11 +38,22 @@ struct DiscreteShells {
 
   static Rest make_rest(const Eigen::Matrix<double, 12, 1>& x, const Params&);
 
+  /// Sum of squares (core/residual_evaluator.hpp): E_e = ½ r², one residual r = √(2 k_B w)·(θ − θ̄) (√J),
+  /// w = 3|ē|²/(Ā0 + Ā1), θ − θ̄ wrapped into (−π, π] (r jumps where a fold crosses ±π; r² does not).
   /// y = (e, a, b) = (x1 − x0, x2 − x0, x3 − x0).
+  static constexpr int kNumResiduals = 1;
+
+  template <class T>
+  static void residuals(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p, T* r) {
+    const T theta = hinge_angle<T>(y.template segment<3>(0), y.template segment<3>(3), y.template segment<3>(6));
+    r[0] = std::sqrt(2.0 * p.k_bend * rest.weight) * wrap_angle(theta - rest.rest_angle);
+  }
+
   template <class T>
   static T energy(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p) {
-    const T theta = hinge_angle<T>(y.template segment<3>(0), y.template segment<3>(3), y.template segment<3>(6));
-    return (p.k_bend * rest.weight) * square(wrap_angle(theta - rest.rest_angle));
+    T r[kNumResiduals];
+    residuals<T>(y, rest, p, r);
+    return half_squared_norm<kNumResiduals>(r);
   }
 };
 

@@ -19,6 +19,7 @@
 #include <bendlab/energies/core/element_energy.hpp>
 #include <bendlab/energies/core/element_list.hpp>
 #include <bendlab/energies/core/hessian_pattern.hpp>
+#include <bendlab/energies/core/residual_evaluator.hpp>
 
 namespace bendlab {
 
@@ -51,6 +52,14 @@ class TermBase {
                              const HessianOptions& options) const = 0;
   /// Records where each element's Hessian blocks live in `pattern` (called by Objective when it builds one).
   virtual void bind(const HessianPattern& pattern) = 0;
+  /// Sum-of-squares form (residual_evaluator.hpp): R > 0 when every element energy of the term is ½|r_e|² with
+  /// R residuals r_e, 0 when the term is not a sum of squares (then element_residuals must not be called).
+  virtual int num_residuals() const { return 0; }
+  /// The residuals r_e (num_residuals() entries, √J) of element e at its stencil DOFs q (3N, m, stencil order)
+  /// and, when `jacobian` is not null, ∂r_e/∂q (num_residuals() × 3N, row-major, √J/m).
+  virtual void element_residuals(int e, const double* q, double* r, double* jacobian) const {
+    BENDLAB_REQUIRE(false, "term `", name(), "` is not a sum of squares (num_residuals() == 0)");
+  }
 };
 
 /// Energy E applied to a list of elements.
@@ -158,6 +167,22 @@ class Term final : public TermBase {
       }
     }
     return checked_sum(values);
+  }
+
+  int num_residuals() const override {
+    if constexpr (ResidualEnergy<E>) return ResidualEvaluator<E>::qualifies(params_) ? E::kNumResiduals : 0;
+    return 0;
+  }
+
+  void element_residuals(int e, const double* q, double* r, double* jacobian) const override {
+    if constexpr (ResidualEnergy<E>) {
+      BENDLAB_REQUIRE(num_residuals() > 0 && e >= 0 && e < num_elements(), "term `", name_,
+                      "`: element_residuals(", e, ") needs a sum-of-squares term and 0 <= e < ", num_elements());
+      ResidualEvaluator<E>::evaluate(Eigen::Map<const typename Traits::DofVector>(q), rests_[e], params_, r,
+                                     jacobian);
+    } else {
+      TermBase::element_residuals(e, q, r, jacobian);
+    }
   }
 
   void bind(const HessianPattern& pattern) override {

@@ -14,6 +14,7 @@
 
 #include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
+#include <bendlab/energies/core/residual_evaluator.hpp>
 #include <bendlab/energies/core/variables.hpp>
 
 namespace bendlab {
@@ -35,16 +36,33 @@ struct StVKTriangle {
 
   static Rest make_rest(const Eigen::Matrix<double, 9, 1>& x, const Params&);
 
+  /// Sum of squares (core/residual_evaluator.hpp): W = ½|r|² with the 4 residuals (√J)
+  /// r = √(hĀ)·(√(2μ) G11, √(2μ) G22, 2√μ G12, √|λ| tr G) — when λ ≥ 0 (ν ≥ 0). For λ < 0 the trace square is
+  /// subtracted instead, and the term is not a sum of squares (is_sum_of_squares).
+  static constexpr int kNumResiduals = 4;
+  static bool is_sum_of_squares(const Params& p) { return p.lambda >= 0.0; }
+
   template <class T>
-  static T energy(const Eigen::Matrix<T, 6, 1>& f, const Rest& rest, const Params& p) {
+  static void residuals(const Eigen::Matrix<T, 6, 1>& f, const Rest& rest, const Params& p, T* r) {
     const Vec3<T> f1 = f.template head<3>();
     const Vec3<T> f2 = f.template tail<3>();
+    const double scale = std::sqrt(p.thickness * rest.area);
+    const double shear = scale * std::sqrt(2.0 * p.mu);
     const T g11 = 0.5 * (dot(f1, f1) - 1.0);
     const T g22 = 0.5 * (dot(f2, f2) - 1.0);
-    const T g12 = 0.5 * dot(f1, f2);
-    const T trace = g11 + g22;
-    const T trace_of_square = g11 * g11 + g22 * g22 + 2.0 * (g12 * g12);
-    return (p.thickness * rest.area) * (0.5 * p.lambda * (trace * trace) + p.mu * trace_of_square);
+    r[0] = shear * g11;                               // √(2μhĀ)·G11
+    r[1] = shear * g22;                               // √(2μhĀ)·G22
+    r[2] = (shear / std::sqrt(2.0)) * dot(f1, f2);    // 2√(μhĀ)·G12, G12 = ½ f1·f2
+    r[3] = (scale * std::sqrt(std::abs(p.lambda))) * (g11 + g22);  // √(|λ|hĀ)·tr G
+  }
+
+  template <class T>
+  static T energy(const Eigen::Matrix<T, 6, 1>& f, const Rest& rest, const Params& p) {
+    T r[kNumResiduals];
+    residuals<T>(f, rest, p, r);
+    const T mu_part = half_squared_norm<3>(r);       // μhĀ tr(G²)
+    const T lambda_part = 0.5 * (r[3] * r[3]);       // |λ|hĀ (tr G)²/2
+    return p.lambda >= 0.0 ? mu_part + lambda_part : mu_part - lambda_part;
   }
 };
 
