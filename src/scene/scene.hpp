@@ -13,6 +13,7 @@
 #include <bendlab/energies/core/material.hpp>
 #include <bendlab/energies/external/obstacle_barrier.hpp>
 #include <bendlab/mesh/generators.hpp>
+#include <bendlab/solvers/clamp_motion.hpp>
 #include <bendlab/solvers/solver_options.hpp>
 #include <bendlab/solvers/time_integrator.hpp>
 
@@ -49,6 +50,10 @@ struct ConstraintSpec {
   std::vector<Disk> clamp_disks;
   struct Box {
     Eigen::Vector3d min, max;  ///< m: vertices whose rest position lies in the box (±1e-9 m) are held
+    /// A prescribed rigid motion of the held vertices (static solves): over the load steps k = 1..K the clamp
+    /// turns by (k/K)·angle about its axis through the pivot and moves by (k/K)·translation
+    /// (solvers/clamp_motion.hpp, linear_clamp_motion).
+    std::optional<ClampMotion> motion;
   };
   std::vector<Box> clamp_boxes;
 };

@@ -19,7 +19,8 @@ namespace {
 // the region's edge (the disk generator puts one at radius k·R/rings) is held whatever the round-off.
 constexpr double kRegionSlack = 1e-9;
 
-std::vector<int> fixed_vertices(const ConstraintSpec& c, const TriangleMesh& rest) {
+std::vector<int> fixed_vertices(const ConstraintSpec& c, const TriangleMesh& rest,
+                                std::vector<BuiltScene::MovingClamp>& moving) {
   std::vector<int> fixed;
   for (std::size_t k = 0; k < c.pins.size(); ++k) {
     if (c.pins[k] >= rest.num_vertices())
@@ -46,6 +47,10 @@ std::vector<int> fixed_vertices(const ConstraintSpec& c, const TriangleMesh& res
     }
     if (fixed.size() == before)
       throw ParameterError(detail::concat("constraints.clamp_boxes[", k, "]: no rest vertex in the box"));
+    if (b.motion) {
+      const std::vector<int> held(fixed.begin() + static_cast<long>(before), fixed.end());
+      moving.push_back({*b.motion, held, clamp_rest_positions(held, as_dof_vector(rest.V))});
+    }
   }
   std::sort(fixed.begin(), fixed.end());
   fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
@@ -112,7 +117,7 @@ std::unique_ptr<BuiltScene> build_scene(const Scene& scene) {
       throw ParameterError(detail::concat("obstacles[", k, "]: ", e.what()));
     }
   }
-  b->fixed_vertices = fixed_vertices(scene.constraints, b->rest);
+  b->fixed_vertices = fixed_vertices(scene.constraints, b->rest, b->moving_clamps);
   b->dofs = DofMap(3 * b->rest.num_vertices(), vertex_dofs(b->fixed_vertices));
   b->masses = scene.material.areal_density * lumped_masses(b->rest, 1.0);
   b->load = dead_load(scene.loads, b->rest, b->masses);

@@ -24,6 +24,13 @@ struct BuiltScene {
   std::optional<QuadGrid> grid;        ///< the rectangle generator's quad grid (grid models need it)
   Objective objective{0};              ///< the named energy terms, in scene order
   std::vector<int> fixed_vertices;     ///< sorted, unique
+  /// The clamp boxes that move (constraints.clamp_boxes[k].motion): their vertices and rest positions.
+  struct MovingClamp {
+    ClampMotion motion;
+    std::vector<int> vertices;
+    Eigen::MatrixXd rest_positions;  ///< #vertices by 3, m
+  };
+  std::vector<MovingClamp> moving_clamps;
   DofMap dofs;
   Eigen::VectorXd load;                ///< dead loads f (N per DOF): E_total = E(x) − fᵀx
   Eigen::VectorXd masses;              ///< lumped masses per DOF (kg), ρ_A Ā/3 per vertex

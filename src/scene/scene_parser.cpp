@@ -88,8 +88,16 @@ ConstraintSpec read_constraints(JsonObject j) {
     s.clamp_disks.push_back(disk);
   }
   for (JsonObject b : j.objects("clamp_boxes")) {
-    ConstraintSpec::Box box{b.vector("min", 3, std::nullopt), b.vector("max", 3, std::nullopt)};
+    ConstraintSpec::Box box{b.vector("min", 3, std::nullopt), b.vector("max", 3, std::nullopt), std::nullopt};
     if ((box.min.array() > box.max.array()).any()) b.fail("max", "every entry of max must be >= the one of min");
+    if (auto m = b.object("motion")) {
+      const Eigen::Vector3d axis = m->vector("axis", 3, Eigen::Vector3d(0.0, 0.0, 1.0));
+      const double angle = m->number("angle", 0.0);
+      if (angle != 0.0 && axis.norm() == 0.0) m->fail("axis", "must be nonzero when the angle is");
+      box.motion = linear_clamp_motion(axis, angle, m->vector("pivot", 3, Eigen::Vector3d::Zero()),
+                                       m->vector("translation", 3, Eigen::Vector3d::Zero()));
+      m->finish();
+    }
     b.finish();
     s.clamp_boxes.push_back(box);
   }
@@ -233,8 +241,14 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
   auto integrator = root.object("integrator");
   if (solver && integrator)
     root.fail("integrator", "a scene has either \"solver\" (static equilibrium) or \"integrator\" (dynamics), not both");
-  if (integrator)
+  if (integrator) {
+    for (std::size_t k = 0; k < scene.constraints.clamp_boxes.size(); ++k)
+      if (scene.constraints.clamp_boxes[k].motion)
+        root.fail(detail::concat("constraints.clamp_boxes[", k, "].motion"),
+                  "prescribed motion is applied over the load steps of a static solve; a scene with an "
+                  "\"integrator\" cannot have it");
     scene.dynamics = read_dynamics(*integrator);
+  }
   else
     scene.static_solve = solver ? read_static(*solver) : StaticSpec{};
   if (auto o = root.object("outputs")) scene.outputs = read_outputs(*o);

@@ -14,6 +14,7 @@
 #include <bendlab/mesh/vtk_writer.hpp>
 #include <bendlab/scene/drape_metrics.hpp>
 #include <bendlab/scene/scene_builder.hpp>
+#include <bendlab/solvers/clamp_motion.hpp>
 #include <bendlab/solvers/continuation.hpp>
 #include <bendlab/solvers/frame_writer.hpp>
 #include <bendlab/solvers/stability.hpp>
@@ -199,7 +200,31 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
     so.callback = check_stop;
     log << "static solve (" << to_string(so.backend) << "), " << st.load_steps << " load step(s)\n";
     try {
-      if (st.load_steps == 1) {
+      if (!b.moving_clamps.empty()) {
+        // Prescribed motion: step k moves the clamps to t = k/K and applies the dead loads with factor t.
+        Eigen::VectorXd last_good = x;
+        nlohmann::json steps = nlohmann::json::array();
+        so.log = nullptr;  // one line per step
+        usable = true;
+        status = "converged";
+        for (int k = 1; k <= st.load_steps && usable; ++k) {
+          const double t = static_cast<double>(k) / st.load_steps;
+          for (const auto& c : b.moving_clamps) apply_clamp_motion(c.motion, c.vertices, c.rest_positions, t, x);
+          const LoadScaledFunction step_energy(internal, b.load, t);
+          const SolverSummary s = solve_static(step_energy, b.dofs, x, so);
+          log << format("  motion step %3.0f: t = %.4f, %3.0f Newton iterations, ", k, t, s.iterations)
+              << to_string(s.status) << "\n";
+          steps.push_back({{"t", t}, {"iterations", s.iterations}, {"status", to_string(s.status)}});
+          if (s.status == SolverStatus::Converged) {
+            last_good = x;
+          } else {
+            usable = false;
+            status = to_string(s.status);
+            x = last_good;
+          }
+        }
+        result["motion_steps"] = steps;
+      } else if (st.load_steps == 1) {
         const SolverSummary s = solve_static(total, b.dofs, x, so);
         log << s.report();
         result["solver"] = summary_json(s);

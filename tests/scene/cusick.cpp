@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <bendlab/mesh/generators.hpp>
+#include <bendlab/mesh/obj_io.hpp>
 #include <bendlab/scene/scene_parser.hpp>
 #include <bendlab/scene/scene_runner.hpp>
 
@@ -12,10 +14,15 @@ using namespace bendlab;
 namespace {
 const std::string kExamples = "../../examples/scenes/";
 
+std::string scratch_directory_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("bendlab_test_scene_" + name)).string();
+}
+
+// An empty scratch directory for one test's outputs.
 std::string scratch_directory(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("bendlab_test_scene_" + name);
+  const std::string dir = scratch_directory_path(name);
   std::filesystem::remove_all(dir);
-  return dir.string();
+  return dir;
 }
 
 // The default scene at `rings` rings (Δr = 15 cm / rings; a multiple of 5 puts a ring on the 9 cm clamp edge),
@@ -97,4 +104,41 @@ TEST_CASE("Cusick drape: every back end settles into the same drape from near it
     CHECK(r["cusick"]["drape_coefficient"].get<double>() == Approx(dc).margin(2e-3));
     CHECK(r["cusick"]["nodes"].get<int>() == reference["cusick"]["nodes"].get<int>());
   }
+}
+
+TEST_CASE("Scene clamp motion: a strip whose right clamp is lifted bends into a point-symmetric S", "[scene]") {
+  // Strip 0.3 × 0.05 m, 30 × 5 cells (the regular triangulation is invariant under the half-turn
+  // (x, y, z) → (0.3 − x, 0.05 − y, h − z) about the strip's centre line), both ends clamped two columns deep,
+  // the right clamp lifted by h = 2 cm over 4 steps. The equilibrium is unique and stable, so it has the
+  // problem's symmetry: vertex (i, j) sits at the half-turn of vertex (30 − i, 5 − j).
+  const std::string text = R"({
+    "mesh": {"generator": "rectangle", "width": 0.3, "height": 0.05, "nx": 30, "ny": 5},
+    "energies": [{"model": "stvk"}, {"model": "GH+03"}],
+    "constraints": {"clamp_boxes": [
+      {"min": [-1, -1, -1], "max": [0.01, 1, 1]},
+      {"min": [0.29, -1, -1], "max": [1, 1, 1], "motion": {"translation": [0, 0, 0.02]}}]},
+    "solver": {"load_steps": 4, "gradient_tolerance": 1e-10}
+  })";
+  const Scene s = parse_scene_text(text);
+  std::ostringstream log;
+  const nlohmann::json r = run_scene(s, scratch_directory("clamp_motion"), log);
+  INFO(log.str());
+  REQUIRE(r["usable"].get<bool>());
+  REQUIRE(r["motion_steps"].size() == 4);
+  const TriangleMesh final_state = read_obj(scratch_directory_path("clamp_motion") + "/final.obj");
+  double asymmetry = 0.0;
+  for (int j = 0; j <= 5; ++j)
+    for (int i = 0; i <= 30; ++i) {
+      const int v = j * 31 + i, w = (5 - j) * 31 + (30 - i);
+      const Eigen::Vector3d half_turn(0.3, 0.05, 0.02);
+      asymmetry = std::max(asymmetry, (final_state.V.row(v) + final_state.V.row(w) - half_turn.transpose()).norm());
+      if (i >= 29) CHECK(final_state.V(v, 2) == Approx(0.02).epsilon(1e-12));  // the lifted clamp, exactly
+      if (i <= 1) CHECK(final_state.V(v, 2) == 0.0);                          // the fixed clamp
+    }
+  // Each step is solved to |g| <= 1e-10·|g0| (Newton's exact-Hessian tail converges quadratically past it), and
+  // the stability check reports a smallest stiffness of 0.025 J/m², so the positions are within |g|/0.025 of
+  // the symmetric equilibrium — round-off level; measured 2e-12 m. 1e-9 m (5e-8 of the lift) catches any
+  // asymmetry the motion or the held sets could introduce (an off-by-one column would give millimetres).
+  CHECK(asymmetry < 1e-9);
+  CHECK(r["energies_J"]["GH+03"].get<double>() > 0.0);
 }
