@@ -17,6 +17,7 @@
 #include <bendlab/mesh/obj_io.hpp>
 #include <bendlab/mesh/topology.hpp>
 #include <bendlab/mesh/vtk_writer.hpp>
+#include <bendlab/scene/scene_runner.hpp>
 #include <bendlab/solvers/frame_writer.hpp>
 #include <bendlab/solvers/stability.hpp>
 #include <bendlab/solvers/static_solver.hpp>
@@ -51,22 +52,6 @@ struct SheetOptions {
   MaterialOptions material;
 };
 
-nlohmann::json to_json(const SolverSummary& s) {
-  return {{"backend", s.backend},
-          {"status", to_string(s.status)},
-          {"message", s.message},
-          {"usable", s.usable},
-          {"iterations", s.iterations},
-          {"function_evaluations", s.function_evaluations},
-          {"gradient_evaluations", s.gradient_evaluations},
-          {"hessian_evaluations", s.hessian_evaluations},
-          {"initial_energy_J", s.initial_energy},
-          {"final_energy_J", s.final_energy},
-          {"initial_gradient_norm_J_per_m", s.initial_gradient_norm},
-          {"final_gradient_norm_J_per_m", s.final_gradient_norm},
-          {"seconds", s.seconds},
-          {"linear_solver_seconds", s.linear_solver_seconds}};
-}
 // The measurement behind the default linear solver (docs/solvers.md): the Hessian Newton factorizes — element-
 // projected, plus Newton's smallest shift 1e-8·mean|diag| (the flat sheet's rotation about the pin axis is a zero
 // mode) — at a state rippled by ±h/10 out of plane (h the cell size) so that the hinges are not all flat.

@@ -36,19 +36,6 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
   return buf;
 }
 
-nlohmann::json summary_json(const SolverSummary& s) {
-  return {{"backend", s.backend},
-          {"status", to_string(s.status)},
-          {"message", s.message},
-          {"iterations", s.iterations},
-          {"function_evaluations", s.function_evaluations},
-          {"gradient_evaluations", s.gradient_evaluations},
-          {"hessian_evaluations", s.hessian_evaluations},
-          {"final_energy_J", s.final_energy},
-          {"final_gradient_norm_J_per_m", s.final_gradient_norm},
-          {"seconds", s.seconds},
-          {"linear_solver_seconds", s.linear_solver_seconds}};
-}
 
 // What each term is and costs: elements, and the wall time of one value, gradient and Hessian evaluation of the
 // term alone at x (the Hessian into the objective's pattern).
@@ -151,6 +138,23 @@ double mean_edge_length(const TriangleMesh& rest, const MeshTopology& topology) 
 }
 }  // namespace
 
+nlohmann::json to_json(const SolverSummary& s) {
+  return {{"backend", s.backend},
+          {"status", to_string(s.status)},
+          {"message", s.message},
+          {"usable", s.usable},
+          {"iterations", s.iterations},
+          {"function_evaluations", s.function_evaluations},
+          {"gradient_evaluations", s.gradient_evaluations},
+          {"hessian_evaluations", s.hessian_evaluations},
+          {"initial_energy_J", s.initial_energy},
+          {"final_energy_J", s.final_energy},
+          {"initial_gradient_norm_J_per_m", s.initial_gradient_norm},
+          {"final_gradient_norm_J_per_m", s.final_gradient_norm},
+          {"seconds", s.seconds},
+          {"linear_solver_seconds", s.linear_solver_seconds}};
+}
+
 std::atomic<bool>& scene_stop_requested() {
   static std::atomic<bool> flag{false};
   return flag;
@@ -227,7 +231,7 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
       } else if (st.load_steps == 1) {
         const SolverSummary s = solve_static(total, b.dofs, x, so);
         log << s.report();
-        result["solver"] = summary_json(s);
+        result["solver"] = to_json(s);
         status = to_string(s.status);
         usable = s.usable;
       } else {

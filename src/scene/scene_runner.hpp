@@ -13,12 +13,16 @@
 #include <nlohmann/json.hpp>
 
 #include <bendlab/scene/scene.hpp>
+#include <bendlab/solvers/solver_summary.hpp>
 
 namespace bendlab {
 
 /// Set (e.g. from a SIGINT handler: it is lock-free) to make a running scene stop at its next iteration or frame
 /// and write what it has.
 std::atomic<bool>& scene_stop_requested();
+
+/// A solver summary as result.json writes it (energies in J, gradient norms in J/m, times in s).
+nlohmann::json to_json(const SolverSummary& summary);
 
 /// Runs `scene`, writing into `out_directory` (created) and the progress to `log`. Returns result.json's
 /// content; its "usable" is false when the solve failed (the files then hold the last good state) and

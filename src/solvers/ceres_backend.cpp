@@ -7,6 +7,7 @@
 #include <ceres/iteration_callback.h>
 #include <glog/logging.h>
 
+#include <bendlab/solvers/detail/ceres_callback.hpp>
 #include <bendlab/solvers/detail/free_dof_evaluator.hpp>
 
 namespace bendlab {
@@ -26,23 +27,6 @@ class Function final : public ceres::FirstOrderFunction {
   int n_;
 };
 
-class Callback final : public ceres::IterationCallback {
- public:
-  Callback(detail::FreeDofEvaluator& evaluator, double target) : evaluator_(evaluator), target_(target) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
-    if (it.iteration > 0) evaluator_.record(it.iteration, it.cost, it.gradient_norm, it.step_size, it.step_norm);
-    if (it.gradient_norm <= target_) {
-      converged = true;
-      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
-    }
-    return ceres::SOLVER_CONTINUE;
-  }
-  bool converged = false;
-
- private:
-  detail::FreeDofEvaluator& evaluator_;
-  double target_;
-};
 
 // Ceres reports through glog; a line-search warning on stderr is noise to a user who reads our summary.
 class QuietGlog {
@@ -81,7 +65,7 @@ SolverSummary ceres_solve(const EnergyFunction& energy, const DofMap& dofs, Eige
   if (!evaluator.start(xf.data())) return finish();
   const double target = evaluator.gradient_target();
 
-  Callback callback(evaluator, target);
+  detail::CeresCallback callback(evaluator, target, false);
   o.line_search_type = ceres::WOLFE;
   o.max_lbfgs_rank = options.lbfgs_memory;
   o.max_num_iterations = options.max_iterations;

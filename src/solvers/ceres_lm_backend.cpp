@@ -12,6 +12,7 @@
 #include <ceres/solver.h>
 
 #include <bendlab/common/error.hpp>
+#include <bendlab/solvers/detail/ceres_callback.hpp>
 #include <bendlab/solvers/detail/free_dof_evaluator.hpp>
 
 namespace bendlab {
@@ -59,25 +60,6 @@ class ElementCost final : public ceres::CostFunction {
   int element_, n_;
 };
 
-class Callback final : public ceres::IterationCallback {
- public:
-  Callback(detail::FreeDofEvaluator& evaluator, double target) : evaluator_(evaluator), target_(target) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
-    if (it.iteration > 0)
-      evaluator_.record(it.iteration, it.cost, it.gradient_norm, it.step_is_successful ? 1.0 : 0.0,
-                        it.step_is_successful ? it.step_norm : 0.0);
-    if (it.gradient_norm <= target_) {
-      converged = true;
-      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
-    }
-    return ceres::SOLVER_CONTINUE;
-  }
-  bool converged = false;
-
- private:
-  detail::FreeDofEvaluator& evaluator_;
-  double target_;
-};
 
 constexpr const char* kOtherBackends =
     "newton, nlopt-lbfgs, nlopt-tnewton, nlopt-mma, ceres-lbfgs, ceres-bfgs or ceres-ncg";
@@ -174,7 +156,7 @@ SolverSummary ceres_lm_solve(const EnergyFunction& energy, const DofMap& dofs, E
     }
   }
 
-  Callback callback(evaluator, target);
+  detail::CeresCallback callback(evaluator, target, true);
   ceres::Solver::Options o;
   o.minimizer_type = ceres::TRUST_REGION;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
