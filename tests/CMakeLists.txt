@@ -25,3 +25,9 @@ add_subdirectory(energies)
 add_subdirectory(solvers)
 add_subdirectory(scene)
 add_subdirectory(install)
+
+# The calibration tables in docs/models.md are what `bendlab calibrate` prints now (scripts/calibration_tables
+# regenerates them all; --check fails on a stale one).
+add_test(NAME docs_calibration_tables_are_current
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/calibration_tables --check --build-dir ${CMAKE_BINARY_DIR})
+set_tests_properties(docs_calibration_tables_are_current PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
