@@ -31,3 +31,4 @@ add_subdirectory(install)
 add_test(NAME docs_calibration_tables_are_current
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/calibration_tables --check --build-dir ${CMAKE_BINARY_DIR})
 set_tests_properties(docs_calibration_tables_are_current PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+add_subdirectory(cli)

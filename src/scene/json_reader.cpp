@@ -56,7 +56,7 @@ std::optional<double> JsonObject::optional_number(const std::string& key, double
   const bool below = open_min ? !(x > min) : !(x >= min);
   const bool above = open_max ? !(x < max) : !(x <= max);
   if (!std::isfinite(x) || below || above)
-    fail(key, detail::concat(x, " is outside the valid range ", range_text(min, max, open_min, open_max)));
+    fail(key, detail::concat(v->dump(), " is outside the valid range ", range_text(min, max, open_min, open_max)));
   return x;
 }
 

@@ -1,0 +1,12 @@
+# The tool on bad input: a clear message naming what is wrong, exit code 2 (apps/bendlab/main.cpp), no crash.
+function(bendlab_cli_error_test name exit message)
+  add_test(NAME cli_${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:bendlab>;${ARGN}" -DEXIT=${exit} "-DMESSAGE=${message}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
+endfunction()
+set(dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+bendlab_cli_error_test(run_unknown_model 2 "energies\\[1\\]\\.model.*GH03.*GH\\+03" run ${dir}/bad_model.json --out ${out})
+bendlab_cli_error_test(run_out_of_range 2 "material\\.poisson_ratio.*0\\.7" run ${dir}/bad_range.json --out ${out})
+bendlab_cli_error_test(run_truncated_json 2 "not valid JSON" run ${dir}/truncated.json --out ${out})
+bendlab_cli_error_test(run_missing_file 2 "cannot read the scene file" run ${dir}/no_such_scene.json --out ${out})
