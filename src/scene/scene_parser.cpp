@@ -15,6 +15,23 @@ namespace {
 constexpr double kInf = 1e300;
 constexpr int kMaxInt = std::numeric_limits<int>::max();
 
+// A file named in the scene: relative paths are relative to the scene file's directory.
+std::string resolve_path(const std::string& base_directory, const std::filesystem::path& path) {
+  return path.is_absolute() ? path.string() : (std::filesystem::path(base_directory) / path).string();
+}
+
+// A name field parsed by the library's own from_string — whose error lists the valid names, so the scene format
+// cannot fall behind the library's list — with the field's path on the error.
+template <class Enum, class FromString>
+Enum read_name(JsonObject& j, const std::string& key, Enum fallback, FromString from_string) {
+  const std::string name = j.string(key, to_string(fallback));
+  try {
+    return from_string(name);
+  } catch (const ParameterError& e) {
+    j.fail(key, e.what());
+  }
+}
+
 // Reads the material fields present in `j` over `m` (the defaults, or the scene's material for a term).
 void read_material(JsonObject j, Material& m) {
   m.youngs_modulus = j.number("youngs_modulus", m.youngs_modulus, 0.0, kInf, true);
@@ -43,9 +60,7 @@ MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
     s.height = j.number("height", s.height, 0.0, kInf, true);
     s.nx = j.integer("nx", s.nx, 1, 4000);
     s.ny = j.integer("ny", s.ny, 1, 4000);
-    const std::string pattern =
-        j.string("pattern", "regular", {"regular", "alternating", "criss-cross", "jittered"});
-    s.pattern = pattern_from_string(pattern);
+    s.pattern = read_name(j, "pattern", s.pattern, pattern_from_string);
   } else if (generator == "equilateral") {
     s.kind = MeshSpec::Kind::Equilateral;
     s.width = j.number("width", s.width, 0.0, kInf, true);
@@ -53,8 +68,7 @@ MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
     s.edge_length = j.number("edge_length", s.edge_length, 0.0, kInf, true);
   } else {
     s.kind = MeshSpec::Kind::Obj;
-    const std::filesystem::path path = j.string("path", std::nullopt);
-    s.path = path.is_absolute() ? path.string() : (std::filesystem::path(base_directory) / path).string();
+    s.path = resolve_path(base_directory, j.string("path", std::nullopt));
   }
   j.finish();
   return s;
@@ -119,16 +133,9 @@ LoadSpec read_loads(JsonObject j) {
 }
 
 void read_solver_options(JsonObject& j, SolverOptions& o) {
-  std::vector<std::string> backends;
-  for (SolverBackend b : {SolverBackend::Newton, SolverBackend::NloptLbfgs, SolverBackend::NloptTruncatedNewton,
-                          SolverBackend::NloptMma, SolverBackend::CeresLbfgs, SolverBackend::CeresBfgs,
-                          SolverBackend::CeresNonlinearCg, SolverBackend::CeresLevenbergMarquardt})
-    backends.push_back(to_string(b));
-  o.backend = solver_backend_from_string(j.string("backend", to_string(o.backend), backends));
-  o.psd = psd_strategy_from_string(j.string("psd", to_string(o.psd), {"project", "shift", "hybrid"}));
-  o.linear_solver.type = linear_solver_from_string(
-      j.string("linear_solver", to_string(o.linear_solver.type),
-               {"cholmod-simplicial", "cholmod-supernodal", "eigen-ldlt", "cg"}));
+  o.backend = read_name(j, "backend", o.backend, solver_backend_from_string);
+  o.psd = read_name(j, "psd", o.psd, psd_strategy_from_string);
+  o.linear_solver.type = read_name(j, "linear_solver", o.linear_solver.type, linear_solver_from_string);
   o.max_iterations = j.integer("max_iterations", o.max_iterations, 1, 10000000);
   o.gradient_tolerance = j.number("gradient_tolerance", o.gradient_tolerance, 0.0, 1.0);
   o.absolute_gradient_tolerance = j.number("absolute_gradient_tolerance", o.absolute_gradient_tolerance, 0.0, kInf);
@@ -183,8 +190,7 @@ StaticSpec read_static(JsonObject j) {
 DynamicSpec read_dynamics(JsonObject j) {
   DynamicSpec s;
   TimeIntegratorOptions& o = s.integrator;
-  o.scheme = integrator_scheme_from_string(
-      j.string("method", to_string(o.scheme), {"backward-euler", "bdf2", "symplectic-euler"}));
+  o.scheme = read_name(j, "method", o.scheme, integrator_scheme_from_string);
   o.time_step = j.number("dt", o.time_step, 0.0, kInf, true);
   o.rayleigh_mass = j.number("rayleigh_alpha", o.rayleigh_mass, 0.0, kInf);
   o.rayleigh_stiffness = j.number("rayleigh_beta", o.rayleigh_stiffness, 0.0, kInf);
@@ -229,10 +235,8 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
   if (auto l = root.object("loads")) scene.loads = read_loads(*l);
   for (JsonObject o : root.objects("obstacles")) scene.obstacles.push_back(read_obstacle(o, scene.loads));
   if (auto i = root.object("initial_state")) {
-    const std::filesystem::path path = i->string("positions_obj", "");
-    if (!path.empty())
-      scene.initial_state.positions_obj =
-          path.is_absolute() ? path.string() : (std::filesystem::path(base_directory) / path).string();
+    const std::string path = i->string("positions_obj", "");
+    if (!path.empty()) scene.initial_state.positions_obj = resolve_path(base_directory, path);
     scene.initial_state.perturbation = i->number("perturbation", 0.0, 0.0, kInf);
     scene.initial_state.seed = static_cast<unsigned>(i->integer("seed", 1, 0, kMaxInt));
     i->finish();

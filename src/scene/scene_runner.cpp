@@ -129,8 +129,7 @@ nlohmann::json cusick_metrics(const CusickSpec& c, const BuiltScene& b, const Ei
                          "the rim radius r(phi) after 10 deg smoothing with prominence >= max(1 mm, 0.1 range)"}};
 }
 
-// The dimensionless stiffness ratio (membrane Eh over bending D, times the mean rest edge length squared) that
-// makes cloth stiff (../shared/FABRICS.md); per scene, from its first membrane and bending terms' material.
+// The mean rest edge length (m), each edge of the topology once.
 double mean_edge_length(const TriangleMesh& rest, const MeshTopology& topology) {
   double sum = 0.0;
   for (const auto& e : topology.edges) sum += (rest.V.row(e[0]) - rest.V.row(e[1])).norm();
@@ -168,6 +167,7 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
   const BuiltScene& b = *built;
   if (scene.outputs.obj) write_obj(dir + "rest.obj", b.rest);
 
+  // E h/D·ℓ² (ℓ the mean rest edge): the dimensionless stiffness ratio that makes cloth stiff (../shared/FABRICS.md).
   const double edge = mean_edge_length(b.rest, b.topology);
   nlohmann::json result{{"scene", scene.name},
                         {"vertices", b.rest.num_vertices()},

@@ -1,4 +1,4 @@
-#include <bendlab/mesh/face_areas.hpp>
+#include <bendlab/mesh/curvature.hpp>
 #include <bendlab/solvers/time_integrator.hpp>
 
 #include <chrono>
@@ -39,10 +39,9 @@ void TimeIntegratorOptions::validate() const {
 Eigen::VectorXd lumped_masses(const TriangleMesh& rest, double areal_density) {
   if (!(areal_density > 0.0 && std::isfinite(areal_density)))
     throw ParameterError(detail::concat("lumped_masses: areal_density = ", areal_density, " must be > 0 (kg/m^2)"));
-  const Eigen::VectorXd areas = face_areas(rest);
-  Eigen::VectorXd m = Eigen::VectorXd::Zero(3 * rest.num_vertices());
-  for (int f = 0; f < rest.num_faces(); ++f)
-    for (int k = 0; k < 3; ++k) m.segment<3>(3 * rest.F(f, k)).array() += areal_density * areas[f] / 3.0;
+  const Eigen::VectorXd vertex_mass = areal_density * barycentric_areas(rest);
+  Eigen::VectorXd m(3 * rest.num_vertices());
+  for (int v = 0; v < rest.num_vertices(); ++v) m.segment<3>(3 * v).setConstant(vertex_mass[v]);
   return m;
 }
 
