@@ -21,7 +21,9 @@ add_library(bendlab_energies
   bending/etzmuss.cpp
   bending/mean_curvature.cpp
   bending/umbrella.cpp
+  membrane/triangle_rest.cpp
   membrane/stvk_triangle.cpp
+  membrane/neo_hookean_triangle.cpp
   external/gravity.cpp
   external/obstacle.cpp
   external/obstacle_barrier.cpp

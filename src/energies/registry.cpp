@@ -13,6 +13,7 @@
 #include <bendlab/energies/bending/umbrella.hpp>
 #include <bendlab/energies/bending/volino.hpp>
 #include <bendlab/energies/external/gravity.hpp>
+#include <bendlab/energies/membrane/neo_hookean_triangle.hpp>
 #include <bendlab/energies/membrane/stvk_triangle.hpp>
 
 namespace bendlab {
@@ -33,6 +34,11 @@ std::vector<ModelInfo>& mutable_registry() {
       {"stvk", "StVK constant-strain triangle membrane (plane stress)", ModelKind::Membrane,
        "triangle (3 vertices)", "St. Venant-Kirchhoff material, e.g. Bonet & Wood, Nonlinear Continuum Mechanics",
        "E [Pa], nu [-], thickness h [m]; lambda = E nu/(1-nu^2), mu = E/(2(1+nu))", make_stvk_term},
+      {"neohookean", "compressible neo-Hookean constant-strain triangle membrane (barrier against collapse)",
+       ModelKind::Membrane, "triangle (3 vertices)",
+       "compressible neo-Hookean material, e.g. Bonet & Wood, Nonlinear Continuum Mechanics, 6.4.3",
+       "E [Pa], nu [-], thickness h [m]; plane-stress lambda, mu as stvk (same small-strain membrane)",
+       make_neo_hookean_term},
       {"GH+03", "discrete shells hinge bending", ModelKind::Bending, "hinge (4 vertices)",
        "Grinspun, Hirani, Desbrun & Schroeder, Discrete Shells, SCA 2003",
        "D = E h^3/(12(1-nu^2)) [N m] (or given); k_B = D/6 (exact on equilateral meshes)",

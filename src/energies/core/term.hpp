@@ -132,7 +132,9 @@ class Term final : public TermBase {
         const int e = color[i];
         typename Traits::DofVector ge;
         values[e] = ElementEvaluator<E>::gradient(gather(x, e), rests_[e], params_, ge);
-        if (std::isfinite(values[e]) && !ge.allFinite()) values[e] = kNaN;  // reported by checked_sum
+        // A non-finite derivative is an error even where the energy is +inf: a barrier model's infeasible state
+        // has no gradient to follow. Reported by checked_sum, naming the element.
+        if (!ge.allFinite()) values[e] = kNaN;
         scatter(ge, e, g);
       }
     }
@@ -153,7 +155,7 @@ class Term final : public TermBase {
         typename Traits::DofVector ge;
         typename Traits::DofMatrix he;
         values[e] = ElementEvaluator<E>::hessian(gather(x, e), rests_[e], params_, ge, he, options.project_psd);
-        if (std::isfinite(values[e]) && !(ge.allFinite() && he.allFinite())) values[e] = kNaN;
+        if (!(ge.allFinite() && he.allFinite())) values[e] = kNaN;  // as in add_gradient
         scatter(ge, e, g);
         const int* slot = &slots_[static_cast<std::size_t>(e) * kN * kN];
         for (int b = 0; b < kN; ++b) {
@@ -229,8 +231,9 @@ class Term final : public TermBase {
     for (int e = 0; e < values.size(); ++e) {
       if (std::isnan(values[e]))
         throw NumericalError(detail::concat(name_, ": energy or derivative of element ", e, " (vertices ", describe(e),
-                                            ") is NaN; check the positions of these vertices for NaN/Inf or a "
-                                            "degenerate (zero-area) triangle"));
+                                            ") is NaN; check the positions of these vertices for NaN/Inf, a "
+                                            "degenerate (zero-area) triangle, or a triangle collapsed under a "
+                                            "barrier model (+inf energy: no derivative exists there)"));
       sum += values[e];
     }
     return sum;

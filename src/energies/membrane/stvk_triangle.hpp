@@ -16,6 +16,7 @@
 #include <bendlab/energies/core/model.hpp>
 #include <bendlab/energies/core/residual_evaluator.hpp>
 #include <bendlab/energies/core/variables.hpp>
+#include <bendlab/energies/membrane/triangle_rest.hpp>
 
 namespace bendlab {
 
@@ -29,12 +30,8 @@ struct StVKTriangle {
     static Params from(const Material& m) { return {m.lame_lambda(), m.lame_mu(), m.thickness}; }
   };
 
-  struct Rest {
-    Eigen::Matrix2d dm_inverse;  ///< inverse of the rest edge vectors in the rest triangle's frame, 1/m
-    double area;                 ///< Ā, m²
-  };
-
-  static Rest make_rest(const Eigen::Matrix<double, 9, 1>& x, const Params&);
+  using Rest = TriangleRest;
+  static Rest make_rest(const Eigen::Matrix<double, 9, 1>& x, const Params&) { return make_triangle_rest(x); }
 
   /// Sum of squares (core/residual_evaluator.hpp): W = ½|r|² with the 4 residuals (√J)
   /// r = √(hĀ)·(√(2μ) G11, √(2μ) G22, 2√μ G12, √|λ| tr G) — when λ ≥ 0 (ν ≥ 0). For λ < 0 the trace square is
