@@ -23,6 +23,7 @@ add_library(bendlab_solvers
   frame_writer.cpp
   continuation.cpp
   stability.cpp
+  stiffness_sweep.cpp
 )
 target_link_libraries(bendlab_solvers PUBLIC bendlab_energies
                       PRIVATE Ceres::ceres NLopt::nlopt_cxx ${BENDLAB_CHOLMOD_LIBRARY})

@@ -9,6 +9,8 @@ bendlab_add_test_binary(test_solvers
   contact.cpp
   ceres_lm.cpp
   clamp_motion.cpp
+  stiffness_sweep.cpp
+  buckling.cpp
 )
 target_link_libraries(test_solvers PRIVATE bendlab_solvers)
 target_include_directories(test_solvers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -18,8 +18,8 @@ struct Swing {
   test::SheetProblem p;
   DofMap dofs;
   Eigen::VectorXd mass;
-  Swing()
-      : p(make_rectangle(0.2, 0.2, 5, 5), Material{}), dofs(3 * p.mesh.num_vertices(), vertex_dofs({0, 5})),
+  explicit Swing(const Material& material = Material{})
+      : p(make_rectangle(0.2, 0.2, 5, 5), material), dofs(3 * p.mesh.num_vertices(), vertex_dofs({0, 5})),
         mass(lumped_masses(p.mesh, p.material.areal_density)) {}
   // ω_max = sqrt(λ_max(M⁻¹K)) on the free DOFs at the rest state: the explicit limit is h < 2/ω_max.
   double omega_max() const {
@@ -101,6 +101,44 @@ TEST_CASE("Symplectic Euler blows up above its stability limit - backward Euler 
   CHECK(run(IntegratorScheme::SymplecticEuler, 0.5 * h_limit, steps_explicit) < bound);
   CHECK(run(IntegratorScheme::SymplecticEuler, 1.5 * h_limit, 200) == std::numeric_limits<double>::infinity());
   CHECK(run(IntegratorScheme::BackwardEuler, 1.5 * h_limit, 200) < bound);
+}
+
+TEST_CASE("Stiff cloth at film rate: backward Euler and BDF2 stay stable at dt = 1/24 s", "[solvers]") {
+  // 100x the default membrane and bending stiffness (E h = 1e5 N/m, D = 2.3e-3 N m): the explicit limit
+  // 2/omega_max is far below the film-rate step, so only an unconditionally stable implicit scheme can take it.
+  Material stiff;
+  stiff.youngs_modulus = 2.0e8;
+  Swing swing(stiff);
+  const ObjectiveFunction f(*swing.p.total);
+  const double dt = 1.0 / 24.0;
+  const double explicit_limit = 2.0 / swing.omega_max();
+  UNSCOPED_INFO("explicit limit 2/omega_max = " << explicit_limit << " s; dt = " << dt << " s");
+  CHECK(dt > 100.0 * explicit_limit);
+  // Gravity does work m g Δz ≤ (0.008 kg)(9.81 m/s²)(0.2·√2 m) ≈ 0.022 J on a sheet hanging from two corners:
+  // kinetic energy above that would be energy made by the integrator.
+  const double work_bound = 0.008 * 9.81 * 0.2 * std::sqrt(2.0);
+  const Eigen::Vector3d pin = swing.p.mesh.V.row(0).transpose();
+  for (IntegratorScheme scheme : {IntegratorScheme::BackwardEuler, IntegratorScheme::BDF2}) {
+    TimeIntegratorOptions o;
+    o.scheme = scheme;
+    o.time_step = dt;
+    TimeIntegrator integrator(f, swing.dofs, swing.mass, swing.p.rest(), Eigen::VectorXd::Zero(swing.mass.size()), o);
+    double max_kinetic = 0.0, max_reach = 0.0;
+    for (int k = 0; k < 48; ++k) {  // 2 s
+      const SolverSummary s = integrator.step();
+      INFO("step " << k << ": " << s.message);
+      REQUIRE(s.converged());
+      max_kinetic = std::max(max_kinetic, integrator.kinetic_energy());
+      const Eigen::VectorXd& x = integrator.positions();
+      for (int v = 0; v < swing.p.mesh.num_vertices(); ++v)
+        max_reach = std::max(max_reach, (x.segment<3>(3 * v) - pin).norm());
+    }
+    CHECK(std::isfinite(max_kinetic));
+    CHECK(max_kinetic < work_bound);
+    // Stiff membrane: no vertex gets farther from a pin than the sheet's diagonal plus 1 % stretch.
+    CHECK(max_reach < 1.01 * 0.2 * std::sqrt(2.0));
+    CHECK(integrator.positions().minCoeff() < -0.1);  // it did swing down
+  }
 }
 
 TEST_CASE("Rayleigh damping dissipates, and frames are written as frame_0000.obj …", "[solvers]") {
