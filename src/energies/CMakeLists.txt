@@ -21,6 +21,7 @@ add_library(bendlab_energies
   bending/etzmuss.cpp
   bending/mean_curvature.cpp
   bending/umbrella.cpp
+  bending/kl_midedge.cpp
   membrane/stvk_triangle.cpp
   external/gravity.cpp
   external/obstacle.cpp

@@ -8,6 +8,7 @@
 #include <bendlab/energies/bending/eberhardt.hpp>
 #include <bendlab/energies/bending/eischen_bigliani.hpp>
 #include <bendlab/energies/bending/etzmuss.hpp>
+#include <bendlab/energies/bending/kl_midedge.hpp>
 #include <bendlab/energies/bending/mean_curvature.hpp>
 #include <bendlab/energies/bending/quadratic_bending.hpp>
 #include <bendlab/energies/bending/umbrella.hpp>
@@ -37,6 +38,13 @@ std::vector<ModelInfo>& mutable_registry() {
        "Grinspun, Hirani, Desbrun & Schroeder, Discrete Shells, SCA 2003",
        "D = E h^3/(12(1-nu^2)) [N m] (or given); k_B = D/6 (exact on equilateral meshes)",
        make_discrete_shells_term},
+      {"KL-midedge", "Kirchhoff-Love shell bending, second fundamental form from mid-edge normals (sin form)",
+       ModelKind::Bending, "face + 3 neighbouring apexes (6 vertices)",
+       "Grinspun, Gingold, Reisman & Zorin, Computing Discrete Shape Operators on General Meshes, EG 2006; "
+       "Weischedel 2012 (PhD thesis, Goettingen); Chen, Chen & Vouga, SIGGRAPH 2018",
+       "D [N m], nu [-]; W = A (D/2)[nu (tr M)^2 + (1-nu) tr M^2], M = I_rest^-1 (II - II_rest); no calibration "
+       "constant; boundary directors minimised out (moment-free edges); pair with the stvk membrane",
+       make_kl_midedge_term},
       {"BW98", "Baraff-Witkin bend condition, quadratic in the dihedral angle", ModelKind::Bending,
        "hinge (4 vertices)", "Baraff & Witkin, Large Steps in Cloth Simulation, SIGGRAPH 1998, sec. 4.3",
        "D [N m]; E = k/2 (theta - theta_rest)^2 per hinge, k = 2D/sqrt(3) [J] (exact on equilateral meshes)",

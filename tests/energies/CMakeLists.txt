@@ -14,6 +14,7 @@ bendlab_add_test_binary(test_energies
   bending/etzmuss.cpp
   bending/mean_curvature.cpp
   bending/umbrella.cpp
+  bending/kl_midedge.cpp
   external/gravity.cpp
   external/obstacles.cpp
   robustness.cpp

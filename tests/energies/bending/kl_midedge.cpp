@@ -1,0 +1,174 @@
+#include <bendlab/energies/bending/kl_midedge.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+
+#include <bendlab/energies/calibration.hpp>
+#include <bendlab/energies/model_check.hpp>
+#include <bendlab/energies/registry.hpp>
+#include <bendlab/mesh/topology.hpp>
+
+#include "test_support.hpp"
+
+using namespace bendlab;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kL = 0.01;  // patch size, m
+
+KLMidedge::Params params(double nu = 0.3) {
+  Material m;
+  m.poisson_ratio = nu;
+  return KLMidedge::Params::from(m);
+}
+
+// The face q0 = (0,0,0), q1 = (ℓ,0,0), q2 = (0.3ℓ,0.9ℓ,0) and, across edge k, the point reflection of q_k through
+// the edge midpoint moved by 0.1ℓ along the edge (so no neighbour is congruent to the face), turned about the edge
+// by fold[k]: θ_k = fold[k] (an isometric fold).
+Eigen::VectorXd patch(const Eigen::Vector3d& fold) {
+  const Eigen::Vector3d q[3] = {{0, 0, 0}, {kL, 0, 0}, {0.3 * kL, 0.9 * kL, 0}};
+  Eigen::VectorXd x(18);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d a = q[(k + 1) % 3], b = q[(k + 2) % 3];
+    const Eigen::Vector3d t = (b - a).normalized();
+    const Eigen::Vector3d p = a + b - q[k] + 0.1 * kL * t;
+    x.segment<3>(3 * k) = q[k];
+    x.segment<3>(9 + 3 * k) = a + Eigen::AngleAxisd(fold[k], t) * (p - a);
+  }
+  return x;
+}
+
+// Positions of a patch lifted onto the height field z = ½ Xᵀ H X (X the in-plane position); neighbours are exact
+// point reflections (a translation-invariant stencil).
+Eigen::VectorXd lifted_patch(const Eigen::Matrix2d& h) {
+  const Eigen::Vector2d q[3] = {{0, 0}, {kL, 0}, {0.3 * kL, 0.9 * kL}};
+  Eigen::VectorXd x(18);
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::Vector2d p = k < 3 ? q[k] : Eigen::Vector2d(q[(k + 1) % 3] + q[(k + 2) % 3] - q[k % 3]);
+    x.segment<3>(3 * k) << p[0], p[1], 0.5 * p.dot(h * p);
+  }
+  return x;
+}
+
+// Ā (D/2)[ν (tr M)² + (1−ν) tr M²], M = Ī⁻¹ II for the face of `lifted_patch` — written from the continuum
+// formula, independently of the model's K.
+double density_energy(const Eigen::Matrix2d& ii, const KLMidedge::Params& p) {
+  Eigen::Matrix2d basis;  // columns a1, a2 (in-plane, rest)
+  basis << kL, 0.3 * kL, 0, 0.9 * kL;
+  const Eigen::Matrix2d metric = basis.transpose() * basis;
+  const Eigen::Matrix2d m = metric.inverse() * ii;
+  const double area = 0.5 * std::sqrt(metric.determinant());
+  return area * 0.5 * p.bending_stiffness *
+         (p.poisson_ratio * m.trace() * m.trace() + (1.0 - p.poisson_ratio) * (m * m).trace());
+}
+
+Objective single_face(const Eigen::VectorXd& rest, const KLMidedge::Params& p, std::array<bool, 3> free_edge) {
+  Objective objective(6);
+  std::vector<KLMidedge::Rest> rests{KLMidedge::make_rest(rest, p, free_edge)};
+  objective.add_term(std::make_unique<Term<KLMidedge>>("element", std::vector{std::array<int, 6>{0, 1, 2, 3, 4, 5}},
+                                                       std::move(rests), 6, p));
+  return objective;
+}
+
+}  // namespace
+
+TEST_CASE("KL-midedge: derivatives pass the Taylor tests", "[energies][bending]") {
+  std::mt19937 rng(1);
+  SECTION("generic: curved rest, random deformed states") {
+    const Eigen::VectorXd rest = test::perturbed(patch({0.2, -0.1, 0.3}), 1e-3, rng);
+    const Objective objective = test::single_element_objective<KLMidedge>(rest, params());
+    for (int trial = 0; trial < 4; ++trial) test::require_derivatives_pass(objective, test::perturbed(rest, 2e-3, rng));
+  }
+  SECTION("flat: theta = 0 exactly on all three edges (flat rest, and curved rest)") {
+    for (double rest_fold : {0.0, 0.4}) {
+      const Objective objective =
+          test::single_element_objective<KLMidedge>(patch(Eigen::Vector3d::Constant(rest_fold)), params());
+      test::require_derivatives_pass(objective, patch(Eigen::Vector3d::Zero()));
+    }
+  }
+  SECTION("folded: |theta| up to pi - 0.3") {
+    // c = 2h sin(θ/2) is smooth up to the full fold; steps stay below the distance to it (h_max = 0.01 of the
+    // patch size, the fold is 0.3 rad away).
+    DerivativeCheckOptions options;
+    options.h_max = 0.01;
+    const Objective objective = test::single_element_objective<KLMidedge>(patch(Eigen::Vector3d::Zero()), params());
+    test::require_derivatives_pass(objective, patch({kPi - 0.3, -(kPi - 0.3), 2.0}), options);
+  }
+  SECTION("boundary face: free edges minimised out") {
+    const Eigen::VectorXd rest = test::perturbed(patch({0.1, 0.2, -0.2}), 1e-3, rng);
+    const Objective objective = single_face(rest, params(), {false, true, false});
+    test::require_derivatives_pass(objective, test::perturbed(rest, 2e-3, rng));
+  }
+  SECTION("the registered term on the derivative-check sheet (boundary faces included)") {
+    const DerivativeCheckReport r =
+        check_model_derivatives(find_model("KL-midedge"), derivative_check_sheet(), Material{}, 1);
+    INFO(r.log());
+    CHECK(r.passed);
+  }
+}
+
+TEST_CASE("KL-midedge: rigid-motion invariance and zero energy at rest", "[energies][bending]") {
+  std::mt19937 rng(2);
+  const Eigen::VectorXd rest = patch({0.3, -0.2, 0.5});
+  const Objective objective = test::single_element_objective<KLMidedge>(rest, params());
+  test::require_rigid_motion_invariance(objective, test::perturbed(rest, 2e-3, rng), rng);
+  CHECK(objective.value(rest) == 0.0);
+  const Objective boundary = single_face(rest, params(), {true, false, false});
+  test::require_rigid_motion_invariance(boundary, test::perturbed(rest, 2e-3, rng), rng);
+}
+
+TEST_CASE("KL-midedge: a quadratic height field gives the continuum density, Gaussian term included",
+          "[energies][bending]") {
+  // On a translation-invariant stencil c_i equals the apex height difference Δ_i exactly for a quadratic height
+  // field to first order in the slope (../shared/MODELS.md §4, §0.4), so II_αβ = a_αᵀ H a_β. Curvatures ~1/m on a
+  // 1 cm patch give slopes ~1e-2: the neglected terms are O(slope²) = 1e-4 relative — the tolerance 1e-3.
+  for (double nu : {0.0, 0.3, 0.45}) {
+    Eigen::Matrix2d h;
+    h << 1.3, 0.4, 0.4, -0.7;  // saddle-like: K = κ1κ2 < 0, so the Gaussian term matters
+    const Eigen::VectorXd x = lifted_patch(h);
+    const Objective objective =
+        test::single_element_objective<KLMidedge>(lifted_patch(Eigen::Matrix2d::Zero()), params(nu));
+    Eigen::Matrix2d basis;
+    basis << kL, 0.3 * kL, 0, 0.9 * kL;
+    const double expected = density_energy(basis.transpose() * h * basis, params(nu));
+    INFO("nu = " << nu);
+    CHECK(objective.value(x) == Approx(expected).epsilon(1e-3));
+  }
+}
+
+TEST_CASE("KL-midedge: a free edge minimises its director out, an isolated face has no bending energy",
+          "[energies][bending]") {
+  Eigen::Matrix2d h;
+  h << 1.3, 0.4, 0.4, -0.7;
+  const Eigen::VectorXd flat = lifted_patch(Eigen::Matrix2d::Zero());
+  const Eigen::VectorXd x = lifted_patch(h);
+  Eigen::Matrix2d basis;
+  basis << kL, 0.3 * kL, 0, 0.9 * kL;
+  const Eigen::Matrix2d ii = basis.transpose() * h * basis;
+  // Edge 2 (opposite q2) free: c2 enters only II22, so the energy is the continuum form minimised over II22. The
+  // form is quadratic in t = II22: its minimum from three samples (exact for a parabola).
+  auto form = [&](double t) {
+    Eigen::Matrix2d m = ii;
+    m(1, 1) = t;
+    return density_energy(m, params());
+  };
+  const double s = std::abs(ii(1, 1)) + 1e-6;
+  const double f0 = form(0.0), fp = form(s), fm = form(-s);
+  const double curvature = (fp - 2.0 * f0 + fm) / (s * s), slope = (fp - fm) / (2.0 * s);
+  const double minimum = f0 - 0.5 * slope * slope / curvature;
+  CHECK(single_face(flat, params(), {false, false, true}).value(x) == Approx(minimum).epsilon(1e-3));  // as above
+  CHECK(minimum < density_energy(ii, params()));
+  CHECK(single_face(flat, params(), {true, true, true}).value(x) == 0.0);
+}
+
+TEST_CASE("KL-midedge: bad input is a clear error", "[energies][bending]") {
+  Eigen::VectorXd degenerate = patch(Eigen::Vector3d::Zero());
+  degenerate.segment<3>(6) = 0.5 * degenerate.segment<3>(3);  // q2 on the edge q0-q1
+  CHECK_THROWS_WITH(test::single_element_objective<KLMidedge>(degenerate, params()),
+                    Catch::Contains("element 0") && Catch::Contains("degenerate"));
+}
