@@ -60,6 +60,7 @@ target_link_libraries(bendlab_options INTERFACE Eigen3::Eigen)
 add_subdirectory(src)
 add_subdirectory(apps)
 add_subdirectory(examples)
+add_subdirectory(bench/studies)
 
 if(BENDLAB_BUILD_TESTS)
   enable_testing()

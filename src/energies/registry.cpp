@@ -41,7 +41,7 @@ std::vector<ModelInfo>& mutable_registry() {
       {"KL-midedge", "Kirchhoff-Love shell bending, second fundamental form from mid-edge normals (sin form)",
        ModelKind::Bending, "face + 3 neighbouring apexes (6 vertices)",
        "Grinspun, Gingold, Reisman & Zorin, Computing Discrete Shape Operators on General Meshes, EG 2006; "
-       "Weischedel 2012 (PhD thesis, Goettingen); Chen, Chen & Vouga, SIGGRAPH 2018",
+       "Weischedel 2012 (PhD thesis, Goettingen); Chen, Sastry, van Rees & Vouga, SIGGRAPH 2018",
        "D [N m], nu [-]; W = A (D/2)[nu (tr M)^2 + (1-nu) tr M^2], M = I_rest^-1 (II - II_rest); no calibration "
        "constant; boundary directors minimised out (moment-free edges); pair with the stvk membrane",
        make_kl_midedge_term},

@@ -1,4 +1,5 @@
 #include <bendlab/mesh/generators.hpp>
+#include <bendlab/mesh/shell_generators.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -88,6 +89,22 @@ void jitter_nodes(TriangleMesh& mesh, int nx, int ny, double dx, double dy, doub
       }
       if (!placed) mesh.V.row(v) = home;
     }
+}
+
+// The faces of a strip closed around (i = 0..n_around−1, periodic) with n_along rows of cells between rings j and
+// j+1 (vertex j·n_around + i), each cell split by its (i, j)–(i+1, j+1) diagonal; counter-clockwise when
+// (around, along) is right-handed with the wanted normal.
+Faces periodic_strip_faces(int n_around, int n_along) {
+  Faces faces(2 * n_around * n_along, 3);
+  int f = 0;
+  for (int j = 0; j < n_along; ++j)
+    for (int i = 0; i < n_around; ++i) {
+      const int i1 = (i + 1) % n_around;
+      const int a = j * n_around + i, b = j * n_around + i1, c = b + n_around, d = a + n_around;
+      set_face(faces, f++, a, b, c);
+      set_face(faces, f++, a, c, d);
+    }
+  return faces;
 }
 
 }  // namespace
@@ -293,15 +310,49 @@ TriangleMesh make_cylinder(double radius, double length, int n_around, int n_alo
     }
   }
   // (around, along) is a right-handed pair with the outward radius: e_theta × e_z = e_r.
-  mesh.F.resize(2 * n_around * n_along, 3);
-  int f = 0;
-  for (int j = 0; j < n_along; ++j)
+  mesh.F = periodic_strip_faces(n_around, n_along);
+  return mesh;
+}
+
+TriangleMesh make_spherical_band(double radius, double hole_angle, int n_around, int n_polar) {
+  constexpr const char* fn = "make_spherical_band";
+  require_positive_length(fn, "radius", radius);
+  if (!(hole_angle > 0.0 && hole_angle < 0.5 * std::numbers::pi))
+    throw ParameterError(detail::concat(fn, ": hole_angle = ", hole_angle, " must be in (0, pi/2) rad"));
+  require_at_least(fn, "n_around", n_around, 3);
+  require_at_least(fn, "n_polar", n_polar, 1);
+  require_int_count(fn, "vertices", static_cast<double>(n_around) * (n_polar + 1.0));
+  TriangleMesh mesh;
+  mesh.V.resize(n_around * (n_polar + 1), 3);
+  for (int j = 0; j <= n_polar; ++j) {
+    // Ring 0 is the equator, ring n_polar the hole's rim.
+    const double polar = 0.5 * std::numbers::pi - (0.5 * std::numbers::pi - hole_angle) * j / n_polar;
     for (int i = 0; i < n_around; ++i) {
-      const int i1 = (i + 1) % n_around;
-      const int a = j * n_around + i, b = j * n_around + i1, c = b + n_around, d = a + n_around;
-      set_face(mesh.F, f++, a, b, c);
-      set_face(mesh.F, f++, a, c, d);
+      const double azimuth = kTwoPi * i / n_around;
+      mesh.V.row(j * n_around + i) << radius * std::sin(polar) * std::cos(azimuth),
+          radius * std::sin(polar) * std::sin(azimuth), radius * std::cos(polar);
     }
+  }
+  // (around, towards the pole) is right-handed with the outward normal, as (around, along) on the cylinder.
+  mesh.F = periodic_strip_faces(n_around, n_polar);
+  return mesh;
+}
+
+TriangleMesh make_cylindrical_panel(double radius, double length, double half_angle, int n_arc, int n_along,
+                                    TriangulationPattern pattern, double jitter, unsigned seed) {
+  constexpr const char* fn = "make_cylindrical_panel";
+  require_positive_length(fn, "radius", radius);
+  require_positive_length(fn, "length", length);
+  if (!(half_angle > 0.0 && half_angle < std::numbers::pi))
+    throw ParameterError(detail::concat(fn, ": half_angle = ", half_angle, " must be in (0, pi) rad"));
+  // The panel is the rectangle (arc length, axial position) rolled onto the cylinder, so it inherits every
+  // pattern (and the jitter) of make_rectangle; arc along x, axis along y, normals outward (+z at the crown).
+  TriangleMesh mesh = make_rectangle(2.0 * half_angle * radius, length, n_arc, n_along, pattern, jitter, seed);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const double angle = mesh.V(v, 0) / radius - half_angle;
+    const double y = mesh.V(v, 1) - 0.5 * length;
+    mesh.V.row(v) << radius * std::sin(angle), y, radius * std::cos(angle);
+  }
   return mesh;
 }
 

@@ -5,5 +5,6 @@ add_library(bendlab_scene
   scene_builder.cpp
   drape_metrics.cpp
   scene_runner.cpp
+  shell_course.cpp
 )
 target_link_libraries(bendlab_scene PUBLIC bendlab_solvers nlohmann_json::nlohmann_json)

@@ -2,5 +2,6 @@ bendlab_add_test_binary(test_scene
   drape_metrics.cpp
   scene_parser.cpp
   cusick.cpp
+  shell_course.cpp
 )
 target_link_libraries(test_scene PRIVATE bendlab_scene)

@@ -104,7 +104,10 @@ std::unique_ptr<TermBase> make_kl_midedge_term(const ModelContext& context) {
     try {
       rests.push_back(KLMidedge::make_rest(q, params, m.free_edge[f]));
     } catch (const Error& error) {
-      throw MeshError(detail::concat("KL-midedge: face ", f, ": ", error.what()));
+      const std::array<int, 6>& v = m.stencils[f];
+      throw MeshError(detail::concat("KL-midedge: element ", f, " (face ", f, ", vertices ", v[0], ", ", v[1], ", ",
+                                     v[2], "; neighbouring apexes ", v[3], ", ", v[4], ", ", v[5], "): ",
+                                     error.what()));
     }
   }
   return std::make_unique<Term<KLMidedge>>("KL-midedge", m.stencils, std::move(rests), context.rest.num_vertices(),

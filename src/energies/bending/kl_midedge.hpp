@@ -30,7 +30,7 @@
 /// Differentiated through the 15 edge vectors from q0. Sign convention: the force is −∇W.
 /// Citations: Grinspun, Gingold, Reisman & Zorin, "Computing discrete shape operators on general meshes",
 /// Eurographics 2006 (mid-edge shape operator); Weischedel, "A discrete geometric view on shear-deformable shell
-/// models", PhD thesis, Göttingen 2012 (sin form); Chen, Chen & Vouga, "Physical simulation of environmentally
+/// models", PhD thesis, Göttingen 2012 (sin form); Chen, Sastry, van Rees & Vouga, "Physical simulation of environmentally
 /// induced thin shell deformation", SIGGRAPH 2018 (II from mid-edge normals with the StVK shell energy).
 /// Weaknesses: exact (for quadratic height fields) only on translation-invariant lattices — on irregular meshes
 /// the neighbouring heights differ and II carries an O(1) error (measured in docs/models.md); c_i jumps at a full

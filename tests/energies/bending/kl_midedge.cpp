@@ -11,6 +11,7 @@
 #include <bendlab/energies/model_check.hpp>
 #include <bendlab/energies/registry.hpp>
 #include <bendlab/mesh/topology.hpp>
+#include <bendlab/mesh/generators.hpp>
 
 #include "test_support.hpp"
 
@@ -171,4 +172,68 @@ TEST_CASE("KL-midedge: bad input is a clear error", "[energies][bending]") {
   degenerate.segment<3>(6) = 0.5 * degenerate.segment<3>(3);  // q2 on the edge q0-q1
   CHECK_THROWS_WITH(test::single_element_objective<KLMidedge>(degenerate, params()),
                     Catch::Contains("element 0") && Catch::Contains("degenerate"));
+}
+
+namespace {
+
+// Energy of the faces whose rest centroid lies within `radius` of the sheet's centre, over their Kirchhoff energy
+// (D/2)[(κ1+κ2)² − 2(1−ν)κ1κ2]·area = D(1+ν)/R²·area, after the flat sheet is lifted onto the sphere of radius R
+// (z = R − √(R² − ρ²)). Only interior faces are counted, so the boundary strip does not enter.
+double sphere_ratio(const TriangleMesh& flat, double sphere_radius, double radius, double nu) {
+  Material m;
+  m.poisson_ratio = nu;
+  const MeshTopology topology = build_topology(flat.F, flat.num_vertices());
+  const std::unique_ptr<TermBase> term = find_model("KL-midedge").make(ModelContext{flat, topology, m});
+  const Eigen::RowVector3d centre = flat.V.colwise().mean();
+  Positions lifted = flat.V;
+  for (int v = 0; v < flat.num_vertices(); ++v) {
+    const double rho2 = (flat.V.row(v) - centre).head<2>().squaredNorm();
+    lifted(v, 2) = sphere_radius - std::sqrt(sphere_radius * sphere_radius - rho2);
+  }
+  const Eigen::VectorXd energies = term->element_values(as_dof_vector(lifted));
+  double energy = 0.0, area = 0.0;
+  for (int f = 0; f < flat.num_faces(); ++f) {
+    Eigen::RowVector3d c = Eigen::RowVector3d::Zero();
+    for (int k = 0; k < 3; ++k) c += flat.V.row(flat.F(f, k)) / 3.0;
+    if ((c - centre).norm() > radius) continue;
+    const Eigen::Vector3d u = (flat.V.row(flat.F(f, 1)) - flat.V.row(flat.F(f, 0))).transpose();
+    const Eigen::Vector3d w = (flat.V.row(flat.F(f, 2)) - flat.V.row(flat.F(f, 0))).transpose();
+    area += 0.5 * u.cross(w).norm();
+    energy += energies[f];
+  }
+  return energy / (m.bending_stiffness() * (1.0 + nu) / (sphere_radius * sphere_radius) * area);
+}
+
+}  // namespace
+
+TEST_CASE("KL-midedge: cylinder calibration converges to the Kirchhoff energy on translation-invariant lattices",
+          "[energies][bending]") {
+  // No calibration constant (../shared/MODELS.md §4): on a translation-invariant lattice c_i is the apex height
+  // difference of the quadratic approximation, so the interior density is D/(2R²) up to O(ℓ²/R²); the boundary
+  // strip (free directors) costs a share ∝ 1/n, removed by the order-1 extrapolation 2r(64) − r(32). Measured
+  // within 4e-4 of 1 in every direction on the regular and equilateral lattices; tolerance 2e-3 as for GH+03.
+  // (Alternating, criss-cross and jittered meshes are not translation invariant: biased, docs/models.md.)
+  for (const char* pattern : {"regular", "equilateral"})
+    for (double direction : {0.0, 0.25 * kPi, 0.5 * kPi}) {
+      const double r32 = cylinder_calibration(find_model("KL-midedge"), calibration_sheet(pattern, 32), Material{},
+                                              0.5, direction).ratio;
+      const double r64 = cylinder_calibration(find_model("KL-midedge"), calibration_sheet(pattern, 64), Material{},
+                                              0.5, direction).ratio;
+      INFO(pattern << ", direction " << direction << ": " << r32 << ", " << r64);
+      CHECK(r64 < 1.0);  // the boundary strip is softer
+      CHECK(2.0 * r64 - r32 == Approx(1.0).margin(2e-3));
+    }
+}
+
+TEST_CASE("KL-midedge: the sphere measures the Gaussian term, for every Poisson ratio", "[energies][bending]") {
+  // A flat sheet lifted onto a sphere (κ1 = κ2 = 1/R, K = 1/R²): the Kirchhoff density D(1+ν)/R² depends on ν only
+  // through the Gaussian term −2(1−ν)K. Interior faces within 0.25 m of the centre, R = 10 m: the lift is not a
+  // quadratic and stretches the metric by O(ρ²/R²) = 6e-4, hence the tolerance 1e-3 (measured 3e-4 for both ν,
+  // on the regular, criss-cross and equilateral lattices, n = 16 and 32).
+  for (const char* pattern : {"regular", "criss-cross", "equilateral"})
+    for (double nu : {0.0, 0.4})
+      for (int n : {16, 32}) {
+        INFO(pattern << ", nu = " << nu << ", n = " << n);
+        CHECK(sphere_ratio(calibration_sheet(pattern, n), 10.0, 0.25, nu) == Approx(1.0).margin(1e-3));
+      }
 }

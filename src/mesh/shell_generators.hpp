@@ -1,0 +1,37 @@
+#pragma once
+/// \file
+/// Curved test surfaces of the shell obstacle course (Belytschko et al., CMAME 51, 1985; MacNeal & Harder, FEAD 1,
+/// 1985), generated in code like those of generators.hpp (implemented in generators.cpp; a separate header so that
+/// the energies, which include generators.hpp, do not depend on it). Lengths in metres, angles in radians;
+/// invalid arguments throw ParameterError naming the parameter and its valid range.
+
+#include <bendlab/mesh/generators.hpp>
+
+namespace bendlab {
+
+/// A cylindrical panel (the Scordelis–Lo roof): the arc of half-angle `half_angle` of a cylinder of radius `radius`
+/// about the y axis, crown at (0, 0, radius), y from −length/2 to length/2. It is `make_rectangle(2·half_angle·R,
+/// length, n_arc, n_along, pattern, jitter, seed)` rolled up, so vertex numbering, patterns and jitter are those of
+/// make_rectangle with x ↦ arc length from the edge at angle −half_angle: node (i, j) at angle
+/// (2i/n_arc − 1)·half_angle, y = (j/n_along − ½)·length. Outward normals (+z at the crown). Straight edges at
+/// angle ±half_angle (i = 0, n_arc), curved ends at y = ±length/2 (j = 0, n_along).
+///
+/// \param radius, length  metres, finite and > 0
+/// \param half_angle      rad, in (0, π)
+/// \param n_arc, n_along  cells around and along, >= 1
+TriangleMesh make_cylindrical_panel(double radius, double length, double half_angle, int n_arc, int n_along,
+                                    TriangulationPattern pattern = TriangulationPattern::Regular,
+                                    double jitter = 0.25, unsigned seed = 1);
+
+/// A hemisphere with a polar hole (the pinched-hemisphere test): the band of the sphere of radius `radius` about the
+/// origin between the equator (z = 0) and the polar angle `hole_angle` from +z. Vertex j·n_around + i is at
+/// azimuth 2π·i/n_around on ring j = 0..n_polar, ring 0 the equator and ring n_polar the rim of the hole, rings
+/// equally spaced in polar angle. Two boundary loops; outward normals; #F = 2·n_around·n_polar.
+///
+/// \param radius      metres, finite and > 0
+/// \param hole_angle  rad, in (0, π/2)
+/// \param n_around    >= 3
+/// \param n_polar     >= 1
+TriangleMesh make_spherical_band(double radius, double hole_angle, int n_around, int n_polar);
+
+}  // namespace bendlab

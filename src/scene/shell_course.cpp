@@ -1,0 +1,195 @@
+#include <bendlab/scene/shell_course.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/energies/core/objective.hpp>
+#include <bendlab/energies/registry.hpp>
+#include <bendlab/mesh/curvature.hpp>
+#include <bendlab/mesh/shell_generators.hpp>
+#include <bendlab/mesh/topology.hpp>
+#include <bendlab/solvers/energy_function.hpp>
+#include <bendlab/solvers/static_solver.hpp>
+
+namespace bendlab {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// The vertex nearest to p (the generators put a vertex exactly there in every problem below).
+int nearest_vertex(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
+  int best = 0;
+  for (int v = 1; v < mesh.num_vertices(); ++v)
+    if ((mesh.V.row(v).transpose() - p).squaredNorm() < (mesh.V.row(best).transpose() - p).squaredNorm()) best = v;
+  return best;
+}
+
+// Fixes component c of every vertex for which `where` holds.
+template <class Predicate>
+void fix_where(const TriangleMesh& mesh, int c, Predicate where, std::vector<int>& fixed) {
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (where(mesh.V.row(v).transpose())) fixed.push_back(3 * v + c);
+}
+
+// Lumped nodal forces of a uniform load per unit rest area (N/m², as a vector).
+Eigen::VectorXd uniform_load(const TriangleMesh& mesh, const Eigen::Vector3d& per_area) {
+  const Eigen::VectorXd areas = barycentric_areas(mesh);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * mesh.num_vertices());
+  for (int v = 0; v < mesh.num_vertices(); ++v) f.segment<3>(3 * v) = areas[v] * per_area;
+  return f;
+}
+
+void require_even(const char* problem, int n) {
+  if (n < 2 || n % 2 != 0)
+    throw ParameterError(detail::concat(problem, ": n = ", n, " must be even and >= 2 (a vertex must sit at the "
+                                        "measured point)"));
+}
+
+}  // namespace
+
+ShellProblem square_plate_problem(bool clamped, int n, TriangulationPattern pattern) {
+  require_even("square_plate_problem", n);
+  ShellProblem p;
+  p.name = clamped ? "plate-clamped" : "plate-simply-supported";
+  p.pattern = to_string(pattern);
+  p.resolution = n;
+  p.material.youngs_modulus = 1e6;
+  p.material.poisson_ratio = 0.3;
+  p.material.thickness = 0.01;
+  const double a = 1.0, q = 1.0, h = a / n;
+  // Clamped: one extra row of cells all round, pinned with the boundary row (two rows held).
+  const int cells = clamped ? n + 2 : n;
+  p.mesh = make_rectangle(a + (clamped ? 2.0 * h : 0.0), a + (clamped ? 2.0 * h : 0.0), cells, cells, pattern);
+  if (clamped) p.mesh.V.col(0).array() -= h, p.mesh.V.col(1).array() -= h;
+  const double tol = 1e-9 * a;
+  const auto held = [&](const Eigen::Vector3d& x) {
+    return x[0] < tol || x[1] < tol || x[0] > a - tol || x[1] > a - tol;
+  };
+  for (int c = 0; c < 3; ++c) fix_where(p.mesh, c, held, p.fixed_dofs);
+  p.load = uniform_load(p.mesh, Eigen::Vector3d(0.0, 0.0, -q));
+  p.measured_vertex = nearest_vertex(p.mesh, Eigen::Vector3d(0.5 * a, 0.5 * a, 0.0));
+  p.measured_direction = Eigen::Vector3d(0.0, 0.0, -1.0);
+  const double alpha = clamped ? 0.001265319 : 0.0040624;
+  p.reference = alpha * q * std::pow(a, 4) / p.material.bending_stiffness();
+  p.source = clamped ? "Timoshenko & Woinowsky-Krieger; alpha = 0.001265319 (Taylor & Govindjee 2004)"
+                     : "Timoshenko & Woinowsky-Krieger, Navier series alpha = 0.0040624";
+  return p;
+}
+
+ShellProblem scordelis_lo_problem(int n, TriangulationPattern pattern) {
+  require_even("scordelis_lo_problem", n);
+  ShellProblem p;
+  p.name = "scordelis-lo";
+  p.pattern = to_string(pattern);
+  p.resolution = n;
+  p.material.youngs_modulus = 4.32e8;
+  p.material.poisson_ratio = 0.0;
+  p.material.thickness = 0.25;
+  const double radius = 25.0, length = 50.0, half_angle = 40.0 * kPi / 180.0;
+  p.mesh = make_cylindrical_panel(radius, length, half_angle, 2 * n, 2 * n, pattern);
+  const double tol = 1e-9 * length;
+  const auto end = [&](const Eigen::Vector3d& x) { return std::abs(std::abs(x[1]) - 0.5 * length) < tol; };
+  fix_where(p.mesh, 0, end, p.fixed_dofs);
+  fix_where(p.mesh, 2, end, p.fixed_dofs);
+  fix_where(p.mesh, 1, [&](const Eigen::Vector3d& x) { return std::abs(x[1]) < tol; }, p.fixed_dofs);
+  p.load = uniform_load(p.mesh, Eigen::Vector3d(0.0, 0.0, -90.0));
+  p.measured_vertex = nearest_vertex(
+      p.mesh, Eigen::Vector3d(radius * std::sin(half_angle), 0.0, radius * std::cos(half_angle)));
+  p.measured_direction = Eigen::Vector3d(0.0, 0.0, -1.0);
+  p.reference = 0.3006;
+  p.source = "Kirchhoff-Love converged value (Kiendl's thesis, sec. 6.2.1); 0.3024 with shear (MacNeal-Harder)";
+  return p;
+}
+
+ShellProblem pinched_cylinder_problem(int n) {
+  require_even("pinched_cylinder_problem", n);
+  ShellProblem p;
+  p.name = "pinched-cylinder";
+  p.pattern = "regular";
+  p.resolution = n;
+  p.material.youngs_modulus = 3e6;
+  p.material.poisson_ratio = 0.3;
+  p.material.thickness = 3.0;
+  const double radius = 300.0, length = 600.0;
+  p.mesh = make_cylinder(radius, length, 4 * n, 2 * n);
+  const double tol = 1e-9 * length;
+  const auto end = [&](const Eigen::Vector3d& x) { return x[2] < tol || x[2] > length - tol; };
+  fix_where(p.mesh, 0, end, p.fixed_dofs);
+  fix_where(p.mesh, 1, end, p.fixed_dofs);
+  const int a = nearest_vertex(p.mesh, Eigen::Vector3d(radius, 0.0, 0.5 * length));
+  const int b = nearest_vertex(p.mesh, Eigen::Vector3d(-radius, 0.0, 0.5 * length));
+  p.fixed_dofs.push_back(3 * a + 2);
+  p.fixed_dofs.push_back(3 * b + 2);
+  p.load = Eigen::VectorXd::Zero(3 * p.mesh.num_vertices());
+  p.load[3 * a] = -1.0;  // radial, inward
+  p.load[3 * b] = 1.0;
+  p.measured_vertex = a;
+  p.measured_direction = Eigen::Vector3d(-1.0, 0.0, 0.0);
+  p.reference = 1.8248e-5;
+  p.source = "164.24 P/(E t), Belytschko et al. 1985 / MacNeal & Harder 1985";
+  return p;
+}
+
+ShellProblem pinched_hemisphere_problem(int n) {
+  if (n < 1) throw ParameterError(detail::concat("pinched_hemisphere_problem: n = ", n, " must be >= 1"));
+  ShellProblem p;
+  p.name = "pinched-hemisphere";
+  p.pattern = "regular";
+  p.resolution = n;
+  p.material.youngs_modulus = 6.825e7;
+  p.material.poisson_ratio = 0.3;
+  p.material.thickness = 0.04;
+  const double radius = 10.0, hole = 18.0 * kPi / 180.0;
+  const int around = 4 * n;
+  p.mesh = make_spherical_band(radius, hole, around, n);
+  // Equator ring 0: azimuth 0°, 90°, 180°, 270° are vertices 0, n, 2n, 3n; rim ring n: vertex n·around + i.
+  const int east = 0, north = n, west = 2 * n, south = 3 * n;
+  const int rim_east = n * around, rim_north = n * around + n;
+  p.load = Eigen::VectorXd::Zero(3 * p.mesh.num_vertices());
+  p.load[3 * east] = 2.0;
+  p.load[3 * west] = -2.0;
+  p.load[3 * north + 1] = -2.0;
+  p.load[3 * south + 1] = 2.0;
+  // Gauge: u_y = 0 at the east and west load points and on the rim at azimuth 0 (the xz symmetry plane), u_x = 0 at
+  // the north load point and on the rim at 90° (the yz plane), u_z = 0 at the east point (vertical translation).
+  p.fixed_dofs = {3 * east + 1, 3 * west + 1, 3 * rim_east + 1, 3 * north, 3 * rim_north, 3 * east + 2};
+  p.measured_vertex = east;
+  p.measured_direction = Eigen::Vector3d(1.0, 0.0, 0.0);
+  p.reference = 0.094;
+  p.source = "MacNeal & Harder 1985 (0.094 closed hemisphere; 0.093-0.0924 also used: about 2 %)";
+  return p;
+}
+
+ShellResult solve_shell_problem(const ShellProblem& problem, const std::string& model_id, double load_factor) {
+  ShellResult r;
+  r.model = model_id;
+  const MeshTopology topology = build_topology(problem.mesh.F, problem.mesh.num_vertices());
+  Objective objective(problem.mesh.num_vertices());
+  try {
+    const ModelContext context{problem.mesh, topology, problem.material};
+    objective.add_term(find_model("stvk").make(context));
+    objective.add_term(find_model(model_id).make(context));
+  } catch (const ParameterError& e) {
+    r.skipped = e.what();
+    return r;
+  } catch (const MeshError& e) {
+    r.skipped = e.what();
+    return r;
+  }
+  const ObjectiveFunction base(objective);
+  const LoadScaledFunction loaded(base, problem.load, load_factor);
+  const DofMap dofs(objective.num_dofs(), problem.fixed_dofs);
+  const Eigen::VectorXd rest = as_dof_vector(problem.mesh.V);
+  Eigen::VectorXd x = rest;
+  const SolverSummary summary = solve_static(loaded, dofs, x);
+  r.converged = summary.status == SolverStatus::Converged;
+  r.num_free_dofs = dofs.num_free();
+  const Eigen::Vector3d u = (x - rest).segment<3>(3 * problem.measured_vertex) / load_factor;
+  r.value = u.dot(problem.measured_direction);
+  r.normalised = r.value / problem.reference;
+  return r;
+}
+
+}  // namespace bendlab
