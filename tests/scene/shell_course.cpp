@@ -1,4 +1,5 @@
 #include <bendlab/scene/shell_course.hpp>
+#include <bendlab/scene/sze_cantilever.hpp>
 
 #include <cmath>
 
@@ -91,4 +92,16 @@ TEST_CASE("shell course: a model that cannot be built for a problem is skipped w
   CHECK_FALSE(grid.skipped.empty());
   const ShellResult unknown = solve_shell_problem(square_plate_problem(false, 4), "no-such-model");
   CHECK_THAT(unknown.skipped, Catch::Contains("unknown model id"));
+}
+
+TEST_CASE("Sze cantilever: KL-midedge reproduces the large-deflection tip at the maximum load", "[scene][sze]") {
+  // Sze, Liu & Lo (FEAD 40, 2004), ABAQUS S4R reference at P_max = 4: tip −u = 3.286, w = 6.698. The two-row clamp
+  // makes the error first order (measured: w = 7.038, 6.870 at nx = 16, 32, errors halving); the order-1
+  // extrapolation from nx = 8, 16 keeps the O(h²) rest: within 2 % (measured 6.709 and 3.273: 0.2 % and 0.4 %).
+  const TipPoint coarse = sze_cantilever_path("KL-midedge", 8).back();
+  const TipPoint fine = sze_cantilever_path("KL-midedge", 16).back();
+  REQUIRE((coarse.converged && fine.converged));
+  CHECK(fine.load == Approx(4.0));
+  CHECK(2.0 * fine.minus_u - coarse.minus_u == Approx(3.286).epsilon(0.02));
+  CHECK(2.0 * fine.w - coarse.w == Approx(6.698).epsilon(0.02));
 }

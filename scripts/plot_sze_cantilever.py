@@ -1,0 +1,43 @@
+#!/usr/bin/python3
+"""Draws docs/results/sze_cantilever.png from docs/results/sze_cantilever.csv (bench/studies/sze_cantilever):
+tip axial shortening -u and deflection w against the end force P for each bending model at its finest mesh, with
+the reference values at P_max of Sze, Liu & Lo (FEAD 40, 2004, ABAQUS S4R): -u = 3.286, w = 6.698. Only the
+maximum-load reference is drawn: the intermediate tabulated points are not reproduced here without their source.
+
+    scripts/plot_sze_cantilever.py [docs/results]"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else "docs/results"
+    rows = list(csv.DictReader(open(os.path.join(out, "sze_cantilever.csv"))))
+    finest = {}
+    for r in rows:
+        finest[r["model"]] = max(finest.get(r["model"], 0), int(r["nx"]))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for i, (model, nx) in enumerate(sorted(finest.items())):
+        pts = [r for r in rows if r["model"] == model and int(r["nx"]) == nx]
+        p = [float(r["load"]) for r in pts]
+        color = "C%d" % i
+        ax.plot([float(r["minus_u"]) for r in pts], p, "-o", ms=3, color=color, label="%s, -u (nx = %d)" % (model, nx))
+        ax.plot([float(r["w"]) for r in pts], p, "--s", ms=3, color=color, label="%s, w (nx = %d)" % (model, nx))
+    ax.plot([3.286], [4.0], "k*", ms=12, label="Sze et al. 2004 at P_max: -u = 3.286")
+    ax.plot([6.698], [4.0], "kX", ms=10, label="Sze et al. 2004 at P_max: w = 6.698")
+    ax.set_xlabel("tip displacement")
+    ax.set_ylabel("end force P")
+    ax.set_title("Cantilever strip, end shear force (Sze et al. 2004)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "sze_cantilever.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    main()
