@@ -20,6 +20,31 @@ Eigen::Matrix2d coefficient_basis(int i) {
   return b;
 }
 
+// K_ij = Ā Q(κ_i, κ_j), κ_i = Dm⁻ᵀ B_i Dm⁻¹ the curvature of c = e_i in the (warp, n × warp) frame of the face,
+// Q the bilinear form of OrthotropicBending's density.
+Eigen::Matrix3d orthotropic_stiffness(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, double area,
+                                      const OrthotropicBending& law) {
+  const Eigen::Vector3d n = a1.cross(a2).normalized();
+  const Eigen::Vector3d projected = law.warp - law.warp.dot(n) * n;
+  if (!(projected.norm() > 1e-6 * law.warp.norm()))
+    throw Error("the warp direction is normal to the rest face (or zero); give a warp direction in the sheet");
+  const Eigen::Vector3d e1 = projected.normalized(), e2 = n.cross(e1);
+  Eigen::Matrix2d dm;
+  dm << e1.dot(a1), e1.dot(a2), e2.dot(a1), e2.dot(a2);
+  const Eigen::Matrix2d dm_inverse = dm.inverse();
+  Eigen::Matrix2d k[3];
+  for (int i = 0; i < 3; ++i) k[i] = dm_inverse.transpose() * coefficient_basis(i) * dm_inverse;
+  Eigen::Matrix3d stiffness;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Matrix2d& x = k[i];
+      const Eigen::Matrix2d& y = k[j];
+      stiffness(i, j) = area * (law.d11 * x(0, 0) * y(0, 0) + law.d12 * (x(0, 0) * y(1, 1) + x(1, 1) * y(0, 0)) +
+                                law.d22 * x(1, 1) * y(1, 1) + 4.0 * law.d66 * x(0, 1) * y(0, 1));
+    }
+  return stiffness;
+}
+
 }  // namespace
 
 KLMidedge::Rest KLMidedge::make_rest(const Eigen::Matrix<double, 18, 1>& x, const Params& p,
@@ -41,17 +66,21 @@ KLMidedge::Rest KLMidedge::make_rest(const Eigen::Matrix<double, 18, 1>& x, cons
     hinge_rest_geometry(hinge);  // rejects a degenerate neighbour face
     rest.rest_coefficient[i] = midedge_coefficient<double>(q[(i + 1) % 3], q[(i + 2) % 3], q[i], hinge.tail<3>());
   }
-  // K_ij = Ā D [ν tr(Ī⁻¹B_i) tr(Ī⁻¹B_j) + (1−ν) tr(Ī⁻¹B_i Ī⁻¹B_j)], so that ½δᵀKδ = Ā (D/2)[ν(tr M)² + (1−ν)tr M²].
-  Eigen::Matrix2d metric;
-  metric << a1.dot(a1), a1.dot(a2), a1.dot(a2), a2.dot(a2);
-  const Eigen::Matrix2d inverse_metric = metric.inverse();
-  Eigen::Matrix2d m[3];
-  for (int i = 0; i < 3; ++i) m[i] = inverse_metric * coefficient_basis(i);
-  const double nu = p.poisson_ratio;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      rest.stiffness(i, j) =
-          area * p.bending_stiffness * (nu * m[i].trace() * m[j].trace() + (1.0 - nu) * (m[i] * m[j]).trace());
+  if (p.orthotropic) {
+    rest.stiffness = orthotropic_stiffness(a1, a2, area, *p.orthotropic);
+  } else {
+    // K_ij = Ā D [ν tr(Ī⁻¹B_i) tr(Ī⁻¹B_j) + (1−ν) tr(Ī⁻¹B_i Ī⁻¹B_j)], so ½δᵀKδ = Ā (D/2)[ν(tr M)² + (1−ν)tr M²].
+    Eigen::Matrix2d metric;
+    metric << a1.dot(a1), a1.dot(a2), a1.dot(a2), a2.dot(a2);
+    const Eigen::Matrix2d inverse_metric = metric.inverse();
+    Eigen::Matrix2d m[3];
+    for (int i = 0; i < 3; ++i) m[i] = inverse_metric * coefficient_basis(i);
+    const double nu = p.poisson_ratio;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        rest.stiffness(i, j) =
+            area * p.bending_stiffness * (nu * m[i].trace() * m[j].trace() + (1.0 - nu) * (m[i] * m[j]).trace());
+  }
   // Minimise out each free director: one step of Gaussian elimination per free edge (together the Schur
   // complement of K on the interior edges). K_bb > 0 because Ψ is positive definite for D > 0, −1 < ν < 1.
   for (int b = 0; b < 3; ++b) {
@@ -93,8 +122,11 @@ MidedgeStencils midedge_stencils(const TriangleMesh& mesh, const MeshTopology& t
 }
 
 std::unique_ptr<TermBase> make_kl_midedge_term(const ModelContext& context) {
+  return make_kl_midedge_term_with(context, KLMidedge::Params::from(context.material));
+}
+
+std::unique_ptr<TermBase> make_kl_midedge_term_with(const ModelContext& context, const KLMidedge::Params& params) {
   const MidedgeStencils m = midedge_stencils(context.rest, context.topology);
-  const KLMidedge::Params params = KLMidedge::Params::from(context.material);
   const Eigen::VectorXd x = as_dof_vector(context.rest.V);
   std::vector<KLMidedge::Rest> rests;
   rests.reserve(m.stencils.size());

@@ -35,9 +35,10 @@
 /// Weaknesses: exact (for quadratic height fields) only on translation-invariant lattices — on irregular meshes
 /// the neighbouring heights differ and II carries an O(1) error (measured in docs/models.md); c_i jumps at a full
 /// fold (θ_i = ±π, the atan2 branch), where the two faces lie on top of each other; undefined for a degenerate
-/// current face; no clamp (see above).
+/// current face; no clamp (see above). Orthotropic option: Params::orthotropic (OrthotropicBending).
 
 #include <array>
+#include <optional>
 
 #include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
@@ -45,13 +46,25 @@
 
 namespace bendlab {
 
+/// Orthotropic bending (woven fabrics: warp and weft differ): stiffnesses in N·m in the material frame e1 = warp,
+/// e2 = n × e1 of each rest face, with the density ½[D11 κ11² + 2 D12 κ11κ22 + D22 κ22² + 4 D66 κ12²] of the
+/// curvature tensor κ = Dm⁻ᵀ II Dm⁻¹ in that frame (Dm the rest edge vectors a1, a2 in it). The isotropic plate is
+/// D11 = D22 = D, D12 = νD, D66 = (1−ν)D/2 (`isotropic`), which gives the formula of KLMidedge exactly.
+struct OrthotropicBending {
+  double d11, d22, d12, d66;                        ///< N·m
+  Eigen::Vector3d warp = Eigen::Vector3d::UnitX();  ///< warp direction, projected onto each rest face
+  static OrthotropicBending isotropic(double d, double nu) { return {d, d, nu * d, 0.5 * (1.0 - nu) * d}; }
+};
+
 struct KLMidedge {
   using Variables = EdgeVectorsFromFirst<6>;
 
   struct Params {
     double bending_stiffness;  ///< D, N·m
     double poisson_ratio;      ///< ν, –
-    static Params from(const Material& m) { return {m.bending_stiffness(), m.poisson_ratio}; }
+    /// When set, replaces D and ν by an orthotropic law (the energy is then ½δᵀKδ with that law's K).
+    std::optional<OrthotropicBending> orthotropic;
+    static Params from(const Material& m) { return {m.bending_stiffness(), m.poisson_ratio, std::nullopt}; }
   };
 
   struct Rest {
@@ -114,7 +127,11 @@ struct MidedgeStencils {
 };
 MidedgeStencils midedge_stencils(const TriangleMesh& mesh, const MeshTopology& topology);
 
-/// The `KL-midedge` term over all faces of the context's rest mesh.
+/// The `KL-midedge` term over all faces of the context's rest mesh, isotropic (D, ν from the material).
 std::unique_ptr<TermBase> make_kl_midedge_term(const ModelContext& context);
+
+/// The same term with the parameters `params` (e.g. an orthotropic law). Throws MeshError naming the face when the
+/// warp direction is normal to a rest face.
+std::unique_ptr<TermBase> make_kl_midedge_term_with(const ModelContext& context, const KLMidedge::Params& params);
 
 }  // namespace bendlab

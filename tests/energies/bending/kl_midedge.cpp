@@ -237,3 +237,53 @@ TEST_CASE("KL-midedge: the sphere measures the Gaussian term, for every Poisson 
         CHECK(sphere_ratio(calibration_sheet(pattern, n), 10.0, 0.25, nu) == Approx(1.0).margin(1e-3));
       }
 }
+
+TEST_CASE("KL-midedge: orthotropic option", "[energies][bending]") {
+  std::mt19937 rng(3);
+  SECTION("the isotropic law through the orthotropic path is the isotropic model") {
+    // Same density written two ways (Ī⁻¹ traces vs the curvature tensor in an orthonormal frame): equal to
+    // round-off, any warp direction in the face.
+    const Eigen::VectorXd rest = test::perturbed(patch({0.2, -0.3, 0.1}), 1e-3, rng);
+    KLMidedge::Params ortho = params(0.3);
+    ortho.orthotropic = OrthotropicBending::isotropic(ortho.bending_stiffness, 0.3);
+    ortho.orthotropic->warp = Eigen::Vector3d(0.6, 0.8, 0.1);
+    const KLMidedge::Rest a = KLMidedge::make_rest(rest, params(0.3));
+    const KLMidedge::Rest b = KLMidedge::make_rest(rest, ortho);
+    CHECK((a.stiffness - b.stiffness).norm() <= 1e-12 * a.stiffness.norm());
+  }
+  SECTION("rolled along the warp it costs D11, along the weft D22") {
+    // Regular 32×32 and 64×64 sheets (translation invariant, so each density is exact in the interior), rolled onto
+    // R = 0.5 m along x (warp) and y (weft); with D12 = 0 the interior density is D11/(2R²), resp. D22/(2R²); the
+    // boundary strip is removed by the order-1 extrapolation. Within 2e-3 as for the isotropic calibration.
+    const double d = Material{}.bending_stiffness();
+    KLMidedge::Params p = params();
+    p.orthotropic = OrthotropicBending{d, 0.1 * d, 0.0, 0.05 * d};
+    for (int axis = 0; axis < 2; ++axis) {
+      double ratio[2];
+      for (int k = 0; k < 2; ++k) {
+        const TriangleMesh sheet = calibration_sheet("regular", 32 << k);
+        const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
+        const std::unique_ptr<TermBase> term = make_kl_midedge_term_with(ModelContext{sheet, topology, Material{}}, p);
+        const double energy = term->value(as_dof_vector(roll_onto_cylinder(sheet.V, 0.5, axis * 0.5 * kPi)));
+        ratio[k] = energy / (0.5 * (axis == 0 ? p.orthotropic->d11 : p.orthotropic->d22) / 0.25);
+      }
+      INFO("axis " << axis << ": " << ratio[0] << ", " << ratio[1]);
+      CHECK(2.0 * ratio[1] - ratio[0] == Approx(1.0).margin(2e-3));
+    }
+  }
+  SECTION("Taylor test with an orthotropic law") {
+    KLMidedge::Params p = params();
+    p.orthotropic = OrthotropicBending{1e-4, 2e-5, 1e-5, 3e-5};
+    const Eigen::VectorXd rest = test::perturbed(patch({0.2, -0.1, 0.3}), 1e-3, rng);
+    test::require_derivatives_pass(test::single_element_objective<KLMidedge>(rest, p), test::perturbed(rest, 2e-3, rng));
+  }
+  SECTION("a warp normal to the sheet is a clear error") {
+    KLMidedge::Params p = params();
+    p.orthotropic = OrthotropicBending::isotropic(1e-4, 0.3);
+    p.orthotropic->warp = Eigen::Vector3d::UnitZ();
+    const TriangleMesh sheet = calibration_sheet("regular", 2);
+    const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
+    CHECK_THROWS_WITH(make_kl_midedge_term_with(ModelContext{sheet, topology, Material{}}, p),
+                      Catch::Contains("element 0") && Catch::Contains("warp"));
+  }
+}
