@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Draws docs/results/sze_cantilever.png from docs/results/sze_cantilever.csv (bench/studies/sze_cantilever):
+"""Draws docs/results/sze_cantilever.png from docs/results/sze_cantilever.csv (bench/studies/sze_cantilever),
+and sze_slit_annulus.png from sze_slit_annulus.csv:
 tip axial shortening -u and deflection w against the end force P for each bending model at its finest mesh, with
 the reference values at P_max of Sze, Liu & Lo (FEAD 40, 2004, ABAQUS S4R): -u = 3.286, w = 6.698. Only the
 maximum-load reference is drawn: the intermediate tabulated points are not reproduced here without their source.
@@ -37,6 +38,34 @@ def main():
     ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "sze_cantilever.png"), dpi=120)
+    plot_slit(out)
+
+
+def plot_slit(out):
+    """docs/results/sze_slit_annulus.png from sze_slit_annulus.csv, when present: W_A, W_B against the line force,
+    finest mesh per model, with the reference at P_max (W_A = 13.891, W_B = 17.528; Sze et al. 2004)."""
+    path = os.path.join(out, "sze_slit_annulus.csv")
+    if not os.path.exists(path):
+        return
+    rows = list(csv.DictReader(open(path)))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for i, model in enumerate(sorted({r["model"] for r in rows})):
+        best = max(int(r["n_radial"]) * int(r["n_around"]) for r in rows if r["model"] == model)
+        pts = [r for r in rows if r["model"] == model and int(r["n_radial"]) * int(r["n_around"]) == best]
+        label = "%sx%s" % (pts[0]["n_radial"], pts[0]["n_around"])
+        p = [float(r["load"]) for r in pts]
+        color = "C%d" % i
+        ax.plot([float(r["w_a"]) for r in pts], p, "-o", ms=3, color=color, label="%s, W_A (%s)" % (model, label))
+        ax.plot([float(r["w_b"]) for r in pts], p, "--s", ms=3, color=color, label="%s, W_B (%s)" % (model, label))
+    ax.plot([13.891], [0.8], "k*", ms=12, label="Sze et al. 2004 at P_max: W_A = 13.891")
+    ax.plot([17.528], [0.8], "kX", ms=10, label="Sze et al. 2004 at P_max: W_B = 17.528")
+    ax.set_xlabel("vertical displacement of the loaded slit edge")
+    ax.set_ylabel("line force per unit length")
+    ax.set_title("Slit annular plate, line force (Sze et al. 2004)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "sze_slit_annulus.png"), dpi=120)
 
 
 if __name__ == "__main__":

@@ -2,7 +2,11 @@
 // path for each bending model and resolution, written to docs/results/sze_cantilever.csv;
 // scripts/plot_sze_cantilever.py draws docs/results/sze_cantilever.png from it.
 //
-//   build/bench/studies/sze_cantilever [--models KL-midedge,GH+03] [--nx 16,32,64] [--out docs/results]
+//   build/bench/studies/sze_cantilever [--models KL-midedge,GH+03] [--nx 16,32,64] [--slit 4x32,8x64]
+//                                      [--out docs/results]
+//
+// Also the slit annular plate (sze_slit_annulus_path) at each n_radial x n_around of --slit, written to
+// docs/results/sze_slit_annulus.csv ("--slit none" skips it).
 
 #include <cstdlib>
 #include <fstream>
@@ -17,7 +21,7 @@
 using namespace bendlab;
 
 int main(int argc, char** argv) {
-  std::string models = "KL-midedge,GH+03", resolutions = "16,32,64", out_dir = "docs/results";
+  std::string models = "KL-midedge,GH+03", resolutions = "16,32,64", slit = "4x32,8x64", out_dir = "docs/results";
   if (argc % 2 == 0) {
     std::cerr << "sze_cantilever: options come in pairs (--models LIST, --nx LIST, --out DIR)\n";
     return 2;
@@ -27,8 +31,9 @@ int main(int argc, char** argv) {
     if (arg == "--models") models = value;
     else if (arg == "--nx") resolutions = value;
     else if (arg == "--out") out_dir = value;
+    else if (arg == "--slit") slit = value;
     else {
-      std::cerr << "sze_cantilever: unknown option " << arg << " (valid: --models, --nx, --out)\n";
+      std::cerr << "sze_cantilever: unknown option " << arg << " (valid: --models, --nx, --slit, --out)\n";
       return 2;
     }
   }
@@ -49,6 +54,24 @@ int main(int argc, char** argv) {
         const TipPoint& last = path.back();
         std::cerr << id << " nx = " << nx << ": at P = " << last.load << ": -u = " << last.minus_u
                   << " (ref 3.286), w = " << last.w << " (ref 6.698)\n";
+      }
+    }
+    if (slit != "none") {
+      std::ofstream slit_csv(out_dir + "/sze_slit_annulus.csv");
+      slit_csv << "model,n_radial,n_around,load,w_a,w_b,converged\n";
+      std::stringstream model_list2(models);
+      for (std::string id; std::getline(model_list2, id, ',');) {
+        std::stringstream slit_list(slit);
+        for (std::string res; std::getline(slit_list, res, ',');) {
+          const int nr = std::atoi(res.c_str()), na = std::atoi(res.substr(res.find('x') + 1).c_str());
+          const std::vector<SlitPlatePoint> path = sze_slit_annulus_path(id, nr, na);
+          for (const SlitPlatePoint& p : path)
+            slit_csv << id << ',' << nr << ',' << na << ',' << p.load << ',' << p.w_a << ',' << p.w_b << ','
+                     << p.converged << '\n';
+          std::cerr << id << " slit " << res << ": at P = " << path.back().load << ": W_A = " << path.back().w_a
+                    << " (ref 13.891), W_B = " << path.back().w_b << " (ref 17.528)"
+                    << (path.back().converged ? "" : " NOT CONVERGED") << "\n";
+        }
       }
     }
   } catch (const Error& e) {

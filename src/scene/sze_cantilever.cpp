@@ -1,6 +1,7 @@
 #include <bendlab/scene/sze_cantilever.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 #include <bendlab/common/error.hpp>
 #include <bendlab/energies/core/objective.hpp>
@@ -55,6 +56,54 @@ std::vector<TipPoint> sze_cantilever_path(const std::string& model_id, int nx, i
     }
     path.push_back(t);
   }
+  return path;
+}
+
+std::vector<SlitPlatePoint> sze_slit_annulus_path(const std::string& model_id, int n_radial, int n_around,
+                                                  int steps) {
+  if (n_radial < 2 || n_around < 8 || steps < 1)
+    throw ParameterError(detail::concat("sze_slit_annulus_path: n_radial = ", n_radial, " must be >= 2, n_around = ",
+                                        n_around, " >= 8, steps = ", steps, " >= 1"));
+  constexpr double kInner = 6.0, kOuter = 10.0, kMaxLoad = 0.8, kTwoPi = 2.0 * 3.14159265358979323846;
+  const double dtheta = kTwoPi / n_around;
+  // (angle, radius) rectangle from one row before the clamped slit side (angle −dθ) to the loaded side (2π), bent
+  // into the annulus; the two slit sides coincide in the rest state but are not connected.
+  TriangleMesh mesh = make_rectangle(kTwoPi + dtheta, kOuter - kInner, n_around + 1, n_radial);
+  std::vector<int> fixed, loaded;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const double angle = mesh.V(v, 0) - dtheta, radius = kInner + mesh.V(v, 1);
+    mesh.V.row(v) << radius * std::cos(angle), radius * std::sin(angle), 0.0;
+    if (angle < 1e-9) for (int c = 0; c < 3; ++c) fixed.push_back(3 * v + c);
+    if (angle > kTwoPi - 1e-9) loaded.push_back(v);
+  }
+  // make_rectangle's x axis became the angle, y the radius: the orientation is (angle, radius), i.e. normals −z.
+  Material material;
+  material.youngs_modulus = 21e6;
+  material.poisson_ratio = 0.0;
+  material.thickness = 0.03;
+  const double dr = (kOuter - kInner) / n_radial;
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(3 * mesh.num_vertices());
+  int a = -1, b = -1;
+  for (int v : loaded) {
+    const double radius = mesh.V.row(v).norm();
+    const bool end = radius < kInner + 1e-9 || radius > kOuter - 1e-9;
+    load[3 * v + 2] = kMaxLoad * dr * (end ? 0.5 : 1.0);
+    if (radius < kInner + 1e-9) a = v;
+    if (radius > kOuter - 1e-9) b = v;
+  }
+  const MeshTopology topology = build_topology(mesh.F, mesh.num_vertices());
+  Objective objective(mesh.num_vertices());
+  const ModelContext context{mesh, topology, material};
+  objective.add_term(find_model("stvk").make(context));
+  objective.add_term(find_model(model_id).make(context));
+  const ObjectiveFunction internal(objective);
+  const DofMap dofs(objective.num_dofs(), fixed);
+  const Eigen::VectorXd rest = as_dof_vector(mesh.V);
+  Eigen::VectorXd x = rest;
+  std::vector<SlitPlatePoint> path{SlitPlatePoint{0.0, 0.0, 0.0, true}};
+  for (const EquilibriumPoint& p : load_stepping(internal, load, dofs, x, 1.0, steps))
+    path.push_back({p.load_factor * kMaxLoad, p.x[3 * a + 2] - rest[3 * a + 2], p.x[3 * b + 2] - rest[3 * b + 2],
+                    p.converged});
   return path;
 }
 

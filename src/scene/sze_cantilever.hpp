@@ -24,4 +24,20 @@ struct TipPoint {
 /// equal load steps, starting with the unloaded point. Throws ParameterError for an unknown model or nx < 4.
 std::vector<TipPoint> sze_cantilever_path(const std::string& model_id, int nx, int steps = 20);
 
+/// One point of the slit annular plate's load path.
+struct SlitPlatePoint {
+  double load = 0.0;  ///< line force per unit length on the loaded slit edge
+  double w_a = 0.0;   ///< vertical displacement of the loaded edge at the inner radius (point A)
+  double w_b = 0.0;   ///< vertical displacement of the loaded edge at the outer radius (point B)
+  bool converged = false;
+};
+
+/// Sze, Liu & Lo (2004) slit annular plate under a line force: R_i = 6, R_o = 10, h = 0.03, E = 21e6, ν = 0; one
+/// side of the radial slit clamped (two held rows of vertices), the other loaded by a vertical line force up to
+/// 0.8 per unit length (a dead load, trapezoidal nodal shares). `n_radial` cells across the width, `n_around` cells
+/// around; `steps` equal load steps. Reference at P_max (ABAQUS S4R; ../shared/BENCHMARKS.md): W_A = 13.891,
+/// W_B = 17.528. Throws ParameterError for n_radial < 2 or n_around < 8.
+std::vector<SlitPlatePoint> sze_slit_annulus_path(const std::string& model_id, int n_radial, int n_around,
+                                                  int steps = 40);
+
 }  // namespace bendlab

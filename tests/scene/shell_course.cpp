@@ -105,3 +105,14 @@ TEST_CASE("Sze cantilever: KL-midedge reproduces the large-deflection tip at the
   CHECK(2.0 * fine.minus_u - coarse.minus_u == Approx(3.286).epsilon(0.02));
   CHECK(2.0 * fine.w - coarse.w == Approx(6.698).epsilon(0.02));
 }
+
+TEST_CASE("Sze slit annular plate: KL-midedge at the maximum load", "[scene][sze]") {
+  // Sze, Liu & Lo (FEAD 40, 2004), ABAQUS S4R at P_max = 0.8: W_A = 13.891, W_B = 17.528. The coarsest mesh the
+  // study runs (4 × 32 cells) is measured 4.7 % and 3.6 % low, the two-row clamp and the mesh both stiffen it;
+  // asserted within 6 % here (one mesh, 10 load steps to keep the test quick; the study uses 40), the convergence is in docs/results/README.md.
+  const SlitPlatePoint end = sze_slit_annulus_path("KL-midedge", 4, 32, 10).back();
+  REQUIRE(end.converged);
+  CHECK(end.load == Approx(0.8));
+  CHECK(end.w_a == Approx(13.891).epsilon(0.06));
+  CHECK(end.w_b == Approx(17.528).epsilon(0.06));
+}
