@@ -1,4 +1,4 @@
-// Sze, Liu & Lo (2004) cantilever strip under an end shear force (src/scene/sze_cantilever.hpp): the tip's load
+// Sze, Liu & Lo (2004) cantilever strip under an end shear force (src/scene/sze_benchmarks.hpp): the tip's load
 // path for each bending model and resolution, written to docs/results/sze_cantilever.csv;
 // scripts/plot_sze_cantilever.py draws docs/results/sze_cantilever.png from it.
 //
@@ -16,7 +16,7 @@
 #include <vector>
 
 #include <bendlab/common/error.hpp>
-#include <bendlab/scene/sze_cantilever.hpp>
+#include <bendlab/scene/sze_benchmarks.hpp>
 
 using namespace bendlab;
 

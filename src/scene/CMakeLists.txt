@@ -6,6 +6,6 @@ add_library(bendlab_scene
   drape_metrics.cpp
   scene_runner.cpp
   shell_course.cpp
-  sze_cantilever.cpp
+  sze_benchmarks.cpp
 )
 target_link_libraries(bendlab_scene PUBLIC bendlab_solvers nlohmann_json::nlohmann_json)

@@ -1,5 +1,5 @@
 #include <bendlab/scene/shell_course.hpp>
-#include <bendlab/scene/sze_cantilever.hpp>
+#include <bendlab/scene/sze_benchmarks.hpp>
 
 #include <cmath>
 

@@ -1,6 +1,9 @@
 #pragma once
 /// \file
-/// Sze, Liu & Lo (FEAD 40, 2004) cantilever strip under an end shear force, geometrically nonlinear: L = 10,
+/// Geometrically nonlinear shell benchmarks of Sze, Liu & Lo (FEAD 40, 2004), as load paths: the cantilever strip
+/// under an end shear force and the slit annular plate under a line force.
+///
+/// Cantilever strip under an end shear force, geometrically nonlinear: L = 10,
 /// b = 1, h = 0.1, E = 1.2e6, ν = 0, total end force P up to P_max = 4, a dead load along z spread over the tip as a
 /// uniform line load. The `stvk` membrane plus a bending model of the registry, load stepping
 /// (solvers/continuation.hpp). The clamp holds two rows of vertices (x = −L/nx and x = 0), as in the plate problems

@@ -1,4 +1,4 @@
-#include <bendlab/scene/sze_cantilever.hpp>
+#include <bendlab/scene/sze_benchmarks.hpp>
 
 #include <algorithm>
 #include <cmath>
