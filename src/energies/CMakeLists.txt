@@ -21,6 +21,7 @@ add_library(bendlab_energies
   bending/etzmuss.cpp
   bending/mean_curvature.cpp
   bending/umbrella.cpp
+  bending/kl_midedge.cpp
   membrane/triangle_rest.cpp
   membrane/stvk_triangle.cpp
   membrane/neo_hookean_triangle.cpp
