@@ -91,6 +91,25 @@ T turning_angle_squared(const Vec3<T>& a, const Vec3<T>& b) {
   return 4.0 * s * square(g);
 }
 
+/// First and second fundamental forms of a parametrised surface r(ξ1, ξ2) at one point, from its tangents
+/// a1 = r,1, a2 = r,2 and second derivatives r,11, r,12, r,22 (m per unit parameter^k):
+/// a_αβ = a_α·a_β (m²) and b_αβ = r,αβ·n̂ (m), n̂ = a1 × a2/|a1 × a2|. b is positive where the surface bends
+/// towards n̂. Undefined (NaN) when a1 ∥ a2.
+template <class T>
+struct FundamentalForms {
+  T a11, a12, a22;  ///< metric
+  T b11, b12, b22;  ///< curvature
+};
+
+template <class T>
+FundamentalForms<T> fundamental_forms(const Vec3<T>& a1, const Vec3<T>& a2, const Vec3<T>& r11, const Vec3<T>& r12,
+                                      const Vec3<T>& r22) {
+  const Vec3<T> n = cross(a1, a2);
+  const T inverse_length = 1.0 / norm(n);
+  return {dot(a1, a1), dot(a1, a2), dot(a2, a2), dot(r11, n) * inverse_length, dot(r12, n) * inverse_length,
+          dot(r22, n) * inverse_length};
+}
+
 /// Area of the triangle spanned by edge vectors u = x1 − x0 and v = x2 − x0.
 template <class T>
 T triangle_area(const Vec3<T>& u, const Vec3<T>& v) {

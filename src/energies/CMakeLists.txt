@@ -22,6 +22,9 @@ add_library(bendlab_energies
   bending/mean_curvature.cpp
   bending/umbrella.cpp
   membrane/stvk_triangle.cpp
+  shell/loop_basis.cpp
+  shell/loop_patch.cpp
+  shell/subdivision_shell.cpp
   external/gravity.cpp
   external/obstacle.cpp
   external/obstacle_barrier.cpp

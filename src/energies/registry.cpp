@@ -14,6 +14,7 @@
 #include <bendlab/energies/bending/volino.hpp>
 #include <bendlab/energies/external/gravity.hpp>
 #include <bendlab/energies/membrane/stvk_triangle.hpp>
+#include <bendlab/energies/shell/subdivision_shell.hpp>
 
 namespace bendlab {
 
@@ -71,6 +72,14 @@ std::vector<ModelInfo>& mutable_registry() {
        "hinge (4 vertices)",
        "Bergou, Wardetzky, Harmon, Zorin & Grinspun, A Quadratic Bending Model for Inextensible Surfaces, SGP 2006",
        "D [N m]; k = D/3 [J]; rest cotangent weights; flat rest state only", make_quadratic_bending_term},
+      {"COS00", "Loop-subdivision Kirchhoff-Love thin shell (StVK membrane and bending on the limit surface)",
+       ModelKind::Bending, "Loop patch: face control net (12 vertices regular, N+6 with one valence-N corner)",
+       "Cirak, Ortiz & Schroeder, Subdivision Surfaces: a New Paradigm for Thin-Shell Finite-Element Analysis, "
+       "IJNME 47, 2000; Loop 1987; Stam 1998",
+       "E [Pa], nu [-], h [m] (membrane Eh/(1-nu^2) [N/m]); D = E h^3/(12(1-nu^2)) [N m] (or given); continuum "
+       "Kirchhoff-Love, no calibration; includes the membrane energy (do not add stvk); one-point quadrature; "
+       "boundary: reflected ghost vertices (pin the boundary: simply supported; also the next row: clamped)",
+       make_subdivision_shell_term},
       {"BHW94", "Breen et al. thread bending, circle through three grid nodes, linear moment law",
        ModelKind::Bending, "quad grid thread triple (3 nodes)",
        "Breen, House & Wozny, Predicting the Drape of Woven Cloth Using Interacting Particles, SIGGRAPH 1994",
