@@ -20,3 +20,13 @@ bendlab_add_test_binary(test_energies
 )
 target_link_libraries(test_energies PRIVATE bendlab_energies)
 target_include_directories(test_energies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# COS00 (src/energies/shell/) in its own binary: its tests compile and run in a few seconds and do not wait for the
+# rest of the energy tests when only the shell changes.
+bendlab_add_test_binary(test_shell
+  shell/loop_basis.cpp
+  shell/subdivision_shell.cpp
+  shell/subdivision_shell_plates.cpp
+)
+target_link_libraries(test_shell PRIVATE bendlab_energies)
+target_include_directories(test_shell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
