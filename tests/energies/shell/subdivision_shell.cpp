@@ -1,6 +1,7 @@
 // COS00, the Loop-subdivision thin shell (src/energies/shell/): limit-surface weights on meshes with regular,
 // irregular and boundary faces, derivatives, invariance, the rolled-cylinder calibration and the clamped plate.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -164,4 +165,19 @@ TEST_CASE("COS00: bad input is refused with a message", "[energies][shell]") {
   TriangleMesh collapsed = sheet;
   collapsed.V.col(1).setZero();  // every face degenerate
   CHECK_THROWS_AS(SubdivisionShellTerm(collapsed, t, {1.0, 1.0, 0.3}), MeshError);
+}
+
+TEST_CASE("COS00 three-point quadrature: Taylor tests and rigid-motion invariance", "[energies][shell]") {
+  // Three elements per face, at nodes that need up to two subdivision levels next to an irregular corner.
+  std::mt19937 rng(8);
+  for (const TriangleMesh& mesh : {make_icosphere(0.05, 1), make_disk(0.05, 2, 5)}) {
+    const MeshTopology topology = build_topology(mesh.F, mesh.num_vertices());
+    Objective objective(mesh.num_vertices());
+    objective.add_term(std::make_unique<SubdivisionShellTerm>(mesh, topology, SubdivisionShellParams::from(Material{}),
+                                                              ShellQuadrature::ThreePoint));
+    CHECK(objective.value(as_dof_vector(mesh.V)) == 0.0);
+    const Eigen::VectorXd x = test::perturbed(as_dof_vector(mesh.V), 2e-3, rng);
+    test::require_derivatives_pass(objective, x);
+    test::require_rigid_motion_invariance(objective, x, rng);
+  }
 }
