@@ -25,6 +25,9 @@ add_library(bendlab_energies
   membrane/triangle_rest.cpp
   membrane/stvk_triangle.cpp
   membrane/neo_hookean_triangle.cpp
+  shell/loop_basis.cpp
+  shell/loop_patch.cpp
+  shell/subdivision_shell.cpp
   external/gravity.cpp
   external/obstacle.cpp
   external/obstacle_barrier.cpp
