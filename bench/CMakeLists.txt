@@ -8,3 +8,7 @@ target_link_libraries(bench_elements PRIVATE bendlab_energies benchmark::benchma
 # Assembly of value + gradient + Hessian on sheets of 10k, 100k, 1M faces, 1 and 2 threads.
 add_executable(bench_assembly assembly.cpp)
 target_link_libraries(bench_assembly PRIVATE bendlab_energies benchmark::benchmark_main)
+
+# Newton linear solves (factorization with and without the symbolic analysis, solve) at 10k, 100k, 1M DOFs.
+add_executable(bench_linear_solvers linear_solvers.cpp)
+target_link_libraries(bench_linear_solvers PRIVATE bendlab_solvers benchmark::benchmark_main)

@@ -2,6 +2,7 @@ bendlab_add_test_binary(test_energies
   core/derivative_check.cpp
   ../common/geometry.cpp
   core/objective.cpp
+  core/hand_derived.cpp
   membrane/stvk_triangle.cpp
   bending/discrete_shells.cpp
   bending/baraff_witkin.cpp
@@ -19,4 +20,5 @@ bendlab_add_test_binary(test_energies
   robustness.cpp
 )
 target_link_libraries(test_energies PRIVATE bendlab_energies)
-target_include_directories(test_energies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# core/hand_derived.cpp checks the benchmark yardstick (bench/hand_derived.hpp) against the AD core.
+target_include_directories(test_energies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
