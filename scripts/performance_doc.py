@@ -60,15 +60,20 @@ def element_section(data, path):
              "Median CPU time per element. `core` is what the library runs (ElementEvaluator, "
              "src/energies/core/element_energy.hpp); `hand` the hand-derived reference of bench/hand_derived.hpp, "
              "equal to the core to 1e-10 relative (tests/energies/core/hand_derived.cpp); the other strategies are "
-             "those of bench/strategies.hpp, checked equal to the core by the same test.", "",
+             "those of bench/strategies.hpp, checked equal to the core by the same test. Command: "
+             "`OMP_NUM_THREADS=1 build/bench/bench_elements --benchmark_repetitions=N "
+             "--benchmark_report_aggregates_only=true` (scripts/bench).", "",
              "| quantity | GH+03 hinge | stvk triangle |", "|---|---|---|"]
     rows = [("value", "value"), ("gradient (Jet)", "gradient"), ("Hessian, hand-derived", "hessian/hand"),
-            ("Hessian, core (second-order scalar, reduced variables, structured pull-back)", "hessian/core"),
-            ("Hessian, nested Jets, reduced variables, dense pull-back (the core before)", "hessian/nested_jet_reduced"),
+            ("Hessian, core (nested Jets, reduced variables, dense pull-back)", "hessian/core"),
+            ("Hessian, same strategy as the core, bench copy", "hessian/nested_jet_reduced"),
+            ("Hessian, second-order scalar + structured pull-back (candidate)", "hessian/second_order"),
             ("Hessian, nested Jets over all DOFs", "hessian/nested_jet_full"),
             ("one Hessian-vector product (Jet<Jet<double,W>,1>)", "hessian_vector/nested_jet_1"),
             ("Hessian + PSD projection, core", "hessian_psd/core"),
+            ("Hessian + PSD projection, second-order candidate (Cholesky first)", "hessian_psd/second_order"),
             ("PSD projection alone, reduced Hessian (9×9 / 6×6)", "psd/reduced"),
+            ("PSD projection alone, reduced, Cholesky first", "psd/reduced_cholesky_first"),
             ("PSD projection alone, full Hessian (12×12 / 9×9)", "psd/full")]
     t = {}
     for label, key in rows:
@@ -85,13 +90,19 @@ def element_section(data, path):
 
     lines.append("| core Hessian / hand-derived Hessian | " + " | ".join(
         ratio((mo, "hessian/core"), (mo, "hessian/hand")) for mo in ("GH+03", "stvk")) + " | ≤ 1.5 |")
-    lines.append("| nested Jets (before) / hand-derived | " + " | ".join(
-        ratio((mo, "hessian/nested_jet_reduced"), (mo, "hessian/hand")) for mo in ("GH+03", "stvk")) + " | |")
-    psd = []
-    for mo in ("GH+03", "stvk"):
-        a, b = t.get((mo, "hessian_psd/core")), t.get((mo, "hessian/core"))
-        psd.append(f"{(a - b) / b:.2f}" if a and b else "—")
-    lines.append(f"| PSD cost in the core (Hessian+PSD − Hessian) / Hessian | {psd[0]} | {psd[1]} | ≤ 0.5 |")
+    lines.append("| second-order candidate / hand-derived | " + " | ".join(
+        ratio((mo, "hessian/second_order"), (mo, "hessian/hand")) for mo in ("GH+03", "stvk")) + " | ≤ 1.5 |")
+    for label, strategy in (("core", "core"), ("second-order candidate", "second_order")):
+        psd = []
+        for mo in ("GH+03", "stvk"):
+            a, b = t.get((mo, "hessian_psd/" + strategy)), t.get((mo, "hessian/" + strategy))
+            psd.append(f"{(a - b) / b:.2f}" if a and b else "—")
+        lines.append(f"| PSD cost, {label}: (Hessian+PSD − Hessian) / Hessian | {psd[0]} | {psd[1]} | ≤ 0.5 |")
+    lines += ["", "All strategies share one translation unit in bench_elements, where GCC inlines Jet code less "
+              "than in a model's own TU (TOOLCHAIN.md): the nested-Jet numbers here are higher than the library's "
+              "own (a TU with only the core strategy measured the GH+03 core Hessian at about half of this). The "
+              "fixtures are randomly deformed elements with both tension and compression, so their ∇²ψ are "
+              "indefinite and the Cholesky-first test never skips the eigen-solve there."]
     return lines
 
 
@@ -117,7 +128,7 @@ def assembly_section(data, path):
             t1, t2 = ns(one, "real_time") / 1e6, ns(two, "real_time") / 1e6
             lines.append(f"| {int(one['faces']):,} | {'yes' if p else 'no'} | {t1:.1f} ms | {t2:.1f} ms | "
                          f"{t1 / t2:.2f} | {int(one['hessian_nnz']):,} | {one['hessian_MB']:.0f} | "
-                         f"{two['peak_rss_MB']:.0f} |")
+                         f"{one['peak_rss_MB']:.0f} |")
     return lines
 
 
