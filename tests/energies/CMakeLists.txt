@@ -2,6 +2,7 @@ bendlab_add_test_binary(test_energies
   core/derivative_check.cpp
   ../common/geometry.cpp
   core/objective.cpp
+  core/hand_derived.cpp
   membrane/stvk_triangle.cpp
   membrane/neo_hookean_triangle.cpp
   bending/discrete_shells.cpp
@@ -21,7 +22,8 @@ bendlab_add_test_binary(test_energies
   robustness.cpp
 )
 target_link_libraries(test_energies PRIVATE bendlab_energies)
-target_include_directories(test_energies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# core/hand_derived.cpp checks the benchmark yardstick (bench/hand_derived.hpp) against the AD core.
+target_include_directories(test_energies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 
 # COS00 (src/energies/shell/) in its own binary: its tests compile and run in a few seconds and do not wait for the
 # rest of the energy tests when only the shell changes.
