@@ -10,5 +10,6 @@ add_executable(bendlab
   bendlab/curvature_command.cpp
   bendlab/sheet_command.cpp
   bendlab/run_command.cpp
+  bendlab/study_command.cpp
 )
-target_link_libraries(bendlab PRIVATE bendlab_energies bendlab_solvers bendlab_scene CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(bendlab PRIVATE bendlab_energies bendlab_solvers bendlab_scene bendlab_study CLI11::CLI11 nlohmann_json::nlohmann_json)

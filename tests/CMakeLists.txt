@@ -24,6 +24,7 @@ add_subdirectory(mesh)
 add_subdirectory(energies)
 add_subdirectory(solvers)
 add_subdirectory(scene)
+add_subdirectory(study)
 add_subdirectory(install)
 
 # The calibration tables in docs/models.md are what `bendlab calibrate` prints now (scripts/calibration_tables

@@ -25,6 +25,7 @@ Command add_robustness_command(CLI::App& app);
 Command add_curvature_command(CLI::App& app);
 Command add_sheet_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
+Command add_study_command(CLI::App& app);
 
 /// Material options shared by the commands: --E, --nu, --thickness, --D, --density (SI units in the help).
 struct MaterialOptions {

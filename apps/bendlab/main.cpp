@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
                                          add_check_derivatives_command(app), add_calibrate_command(app),
                                          add_curvature_command(app),
                                          add_roll_demo_command(app), add_robustness_command(app),
-                                         add_sheet_command(app), add_run_command(app)};
+                                         add_sheet_command(app), add_run_command(app),
+                                         add_study_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,33 @@
+#include <bendlab/study/bending_evaluation.hpp>
+
+#include <chrono>
+
+#include <bendlab/energies/core/objective.hpp>
+#include <bendlab/mesh/topology.hpp>
+
+namespace bendlab {
+
+BendingEvaluation evaluate_bending(const ModelInfo& model, const TriangleMesh& rest, const QuadGrid* grid,
+                                   const Material& material, const Positions& deformed) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  const Clock::time_point t0 = Clock::now();
+  const MeshTopology topology = build_topology(rest.F, rest.num_vertices());
+  Objective objective(rest.num_vertices());
+  objective.add_term(model.make(ModelContext{rest, topology, material, grid}));
+  objective.pattern();  // the Hessian pattern is built once per topology: part of building, not of assembly
+  const Clock::time_point t1 = Clock::now();
+  Eigen::VectorXd g;
+  Eigen::SparseMatrix<double> h;
+  BendingEvaluation e;
+  e.energy = objective.hessian(as_dof_vector(deformed), g, h);
+  const Clock::time_point t2 = Clock::now();
+  e.build_seconds = seconds(t0, t1);
+  e.hessian_seconds = seconds(t1, t2);
+  e.dofs = objective.num_dofs();
+  return e;
+}
+
+}  // namespace bendlab

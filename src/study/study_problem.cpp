@@ -1,0 +1,18 @@
+#include <bendlab/study/study_problem.hpp>
+
+#include <bendlab/energies/calibration.hpp>
+
+namespace bendlab {
+
+std::vector<std::string> sheet_patterns(const ModelInfo& model) {
+  if (needs_quad_grid(model)) return {"regular", "jittered"};
+  return {"regular", "alternating", "criss-cross", "jittered", "equilateral"};
+}
+
+std::optional<std::string> non_bending_reason(const ModelInfo& model) {
+  if (model.kind == ModelKind::Bending) return std::nullopt;
+  return to_string(model.kind) + " model: it has no bending energy to compare (the problems that need a membrane "
+                                 "or a load name theirs)";
+}
+
+}  // namespace bendlab
