@@ -1,6 +1,7 @@
 #include <bendlab/study/bending_evaluation.hpp>
 
 #include <chrono>
+#include <cmath>
 
 #include <bendlab/energies/core/objective.hpp>
 #include <bendlab/mesh/topology.hpp>
@@ -28,6 +29,23 @@ BendingEvaluation evaluate_bending(const ModelInfo& model, const TriangleMesh& r
   e.hessian_seconds = seconds(t1, t2);
   e.dofs = objective.num_dofs();
   return e;
+}
+
+StudyRun energy_ratio_run(const ModelInfo& model, const std::string& pattern, int resolution,
+                          const BendingEvaluation& e, double ratio) {
+  StudyRun r;
+  r.model = model.id;
+  r.pattern = pattern;
+  r.resolution = resolution;
+  r.dofs = e.dofs;
+  r.converged = true;
+  r.seconds = e.build_seconds + e.hessian_seconds;
+  r.evaluation_seconds = e.hessian_seconds;
+  r.quantity = ratio;
+  r.reference = 1.0;
+  r.error = std::abs(ratio - 1.0);
+  r.note = "evaluation only: seconds = build the term + one Hessian assembly";
+  return r;
 }
 
 }  // namespace bendlab

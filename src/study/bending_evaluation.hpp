@@ -8,6 +8,7 @@
 #include <bendlab/energies/registry.hpp>
 #include <bendlab/mesh/generators.hpp>
 #include <bendlab/mesh/triangle_mesh.hpp>
+#include <bendlab/study/study_problem.hpp>
 
 namespace bendlab {
 
@@ -22,5 +23,10 @@ struct BendingEvaluation {
 /// evaluated at `deformed` (#V by 3, m).
 BendingEvaluation evaluate_bending(const ModelInfo& model, const TriangleMesh& rest, const QuadGrid* grid,
                                    const Material& material, const Positions& deformed);
+
+/// The study run of an evaluation-only problem: DOFs and times from `e` (seconds = build + one assembly), the
+/// energy ratio `ratio` to the Kirchhoff value as the quantity, reference 1, error |ratio − 1|.
+StudyRun energy_ratio_run(const ModelInfo& model, const std::string& pattern, int resolution,
+                          const BendingEvaluation& e, double ratio);
 
 }  // namespace bendlab

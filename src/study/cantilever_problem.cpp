@@ -60,8 +60,9 @@ std::vector<int> CantileverProblem::resolutions(bool quick) const {
 
 std::optional<std::string> CantileverProblem::known_failure(const std::string& model) const {
   if (model == "CK02")
-    return "CK02's flexion springs switch from the buckled-arc law to the linear tension law at d = L (a kink, "
-           "MODELS.md sec. 1): Newton reaches its iteration limit in the load steps (measured)";
+    return "Newton reaches its iteration limit in the load steps (measured); CK02's energy has a kink at d = L, "
+           "where the flexion spring switches from the buckled-arc law to the tension law (MODELS.md sec. 7), the "
+           "likely cause (not verified)";
   return std::nullopt;
 }
 

@@ -52,23 +52,11 @@ StudyRun CylinderProblem::run(const ModelInfo& model, const std::string& pattern
   const TriangleMesh sheet = calibration_sheet(mesh_pattern, resolution);
   const std::optional<QuadGrid> grid = calibration_grid(mesh_pattern, resolution);
   const QuadGrid* g = grid ? &*grid : nullptr;
-  const Material material;  // the ratio does not depend on the material (every model is linear in D)
+  const Material material;  // the default material, as the calibration tables of docs/models.md
   const CylinderCalibration c = cylinder_calibration(model, sheet, material, kRadius, direction, g);
   const BendingEvaluation e =
       evaluate_bending(model, sheet, g, material, roll_onto_cylinder(sheet.V, kRadius, direction));
-  StudyRun r;
-  r.model = model.id;
-  r.pattern = pattern;
-  r.resolution = resolution;
-  r.dofs = e.dofs;
-  r.converged = true;
-  r.seconds = e.build_seconds + e.hessian_seconds;
-  r.evaluation_seconds = e.hessian_seconds;
-  r.quantity = c.ratio;
-  r.reference = 1.0;
-  r.error = std::abs(c.ratio - 1.0);
-  r.note = "evaluation only: seconds = build the term + one Hessian assembly";
-  return r;
+  return energy_ratio_run(model, pattern, resolution, e, c.ratio);
 }
 
 std::optional<std::string> CylinderProblem::error_must_fall(const std::string& model,

@@ -56,19 +56,7 @@ StudyRun SphereCapProblem::run(const ModelInfo& model, const std::string& patter
       evaluate_bending(model, sheet, grid ? &*grid : nullptr, material, map_onto_sphere(sheet.V, kRadius));
   const double kirchhoff =
       (1.0 + material.poisson_ratio) * material.bending_stiffness() / (kRadius * kRadius) * face_areas(sheet).sum();
-  StudyRun r;
-  r.model = model.id;
-  r.pattern = pattern;
-  r.resolution = resolution;
-  r.dofs = e.dofs;
-  r.converged = true;
-  r.seconds = e.build_seconds + e.hessian_seconds;
-  r.evaluation_seconds = e.hessian_seconds;
-  r.quantity = e.energy / kirchhoff;
-  r.reference = 1.0;
-  r.error = std::abs(r.quantity - 1.0);
-  r.note = "evaluation only: seconds = build the term + one Hessian assembly";
-  return r;
+  return energy_ratio_run(model, pattern, resolution, e, e.energy / kirchhoff);
 }
 
 }  // namespace bendlab
