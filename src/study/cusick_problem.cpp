@@ -42,8 +42,11 @@ std::string CusickProblem::reference_source() const {
 }
 
 std::vector<int> CusickProblem::resolutions(bool quick) const {
-  if (quick) return {5, 6};
-  return {6, 8, 10};
+  // Multiples of 5 only: ring k lies at k·15 cm/rings, so only then is a ring exactly on the 9 cm edge of the
+  // support (docs/scenes.md); at 6 or 8 rings the held region is the 7.5 cm disk and the specimen hangs from a
+  // smaller support — a different test (measured: DC 0.31 and 0.39 for GH+03 against 0.55 at 10 rings).
+  if (quick) return {5};
+  return {5, 10, 15};
 }
 
 std::vector<std::string> CusickProblem::patterns(const ModelInfo& model) const { return {"disk"}; }

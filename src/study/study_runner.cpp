@@ -147,6 +147,23 @@ StudyResult run_study(const StudyOptions& options) {
   StudyResult result;
   nlohmann::json problem_meta = nlohmann::json::array();
 
+  // meta.json is rewritten after every problem, so that an interrupted study still says what it ran and where.
+  const auto write_meta = [&](bool complete) {
+    const nlohmann::json meta{{"started", started},
+                              {"finished", utc_now()},
+                              {"complete", complete},
+                              {"quick", options.quick},
+                              {"seconds", std::chrono::duration<double>(Clock::now() - start).count()},
+                              {"runs", result.runs},
+                              {"skipped_models", result.skipped},
+                              {"failed_checks", result.failures.size()},
+                              {"machine", machine()},
+                              {"loadavg_before", load_before},
+                              {"loadavg_after", read_all("/proc/loadavg")},
+                              {"problems", problem_meta}};
+    std::ofstream(out + "meta.json") << meta.dump(2) << "\n";
+  };
+
   for (const auto& problem : problems) {
     if (!options.problems.empty() &&
         std::find(options.problems.begin(), options.problems.end(), problem->name()) == options.problems.end())
@@ -197,22 +214,11 @@ StudyResult run_study(const StudyOptions& options) {
                             {"reference_source", problem->reference_source()},
                             {"resolutions", problem->resolutions(options.quick)},
                             {"seconds", std::chrono::duration<double>(Clock::now() - problem_start).count()}});
+    write_meta(false);
   }
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   checks << (result.failures.empty() ? "all checks hold\n" : std::to_string(result.failures.size()) + " failed\n");
-
-  nlohmann::json meta{{"started", started},
-                      {"finished", utc_now()},
-                      {"quick", options.quick},
-                      {"seconds", result.seconds},
-                      {"runs", result.runs},
-                      {"skipped_models", result.skipped},
-                      {"failed_checks", result.failures.size()},
-                      {"machine", machine()},
-                      {"loadavg_before", load_before},
-                      {"loadavg_after", read_all("/proc/loadavg")},
-                      {"problems", problem_meta}};
-  std::ofstream(out + "meta.json") << meta.dump(2) << "\n";
+  write_meta(true);
   return result;
 }
 
