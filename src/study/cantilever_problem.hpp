@@ -27,7 +27,6 @@ class CantileverProblem final : public StudyProblem {
   std::string reference_source() const override;
   std::vector<int> resolutions(bool quick) const override;
   std::vector<std::string> patterns(const ModelInfo& model) const override;
-  std::optional<std::string> skip_reason(const ModelInfo& model) const override { return non_bending_reason(model); }
   StudyRun run(const ModelInfo& model, const std::string& pattern, int resolution) const override;
   std::optional<std::string> error_must_fall(const std::string& model, const std::string& pattern) const override;
   std::optional<std::string> known_failure(const std::string& model) const override;

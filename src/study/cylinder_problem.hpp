@@ -16,7 +16,6 @@ class CylinderProblem final : public StudyProblem {
   std::string reference_source() const override;
   std::vector<int> resolutions(bool quick) const override;
   std::vector<std::string> patterns(const ModelInfo& model) const override;
-  std::optional<std::string> skip_reason(const ModelInfo& model) const override { return non_bending_reason(model); }
   StudyRun run(const ModelInfo& model, const std::string& pattern, int resolution) const override;
   std::optional<std::string> error_must_fall(const std::string& model, const std::string& pattern) const override;
 };

@@ -15,4 +15,8 @@ std::optional<std::string> non_bending_reason(const ModelInfo& model) {
                                  "or a load name theirs)";
 }
 
+std::optional<std::string> StudyProblem::skip_reason(const ModelInfo& model) const {
+  return non_bending_reason(model);
+}
+
 }  // namespace bendlab

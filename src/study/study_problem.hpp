@@ -52,8 +52,9 @@ class StudyProblem {
   virtual std::vector<int> resolutions(bool quick) const = 0;
   /// The mesh patterns this model is run on (may be empty: then skip_reason says why).
   virtual std::vector<std::string> patterns(const ModelInfo& model) const = 0;
-  /// Why this model cannot do this problem, or nothing when it can.
-  virtual std::optional<std::string> skip_reason(const ModelInfo& model) const = 0;
+  /// Why this model cannot do this problem, or nothing when it can. Default: non-bending models are skipped
+  /// (non_bending_reason below).
+  virtual std::optional<std::string> skip_reason(const ModelInfo& model) const;
   /// One run: builds, solves (or evaluates) and measures. Failures of the solve are reported in the returned
   /// run (converged = false, note), not thrown.
   virtual StudyRun run(const ModelInfo& model, const std::string& pattern, int resolution) const = 0;
