@@ -86,14 +86,19 @@ std::vector<ModelInfo>& mutable_registry() {
        "hinge (4 vertices)",
        "Bergou, Wardetzky, Harmon, Zorin & Grinspun, A Quadratic Bending Model for Inextensible Surfaces, SGP 2006",
        "D [N m]; k = D/3 [J]; rest cotangent weights; flat rest state only", make_quadratic_bending_term},
-      {"COS00", "Loop-subdivision Kirchhoff-Love thin shell (StVK membrane and bending on the limit surface)",
-       ModelKind::Bending, "Loop patch: face control net (12 vertices regular, N+6 with one valence-N corner)",
+      {"COS00", "Loop-subdivision Kirchhoff-Love thin shell, bending on the limit surface", ModelKind::Bending,
+       "Loop patch: face control net (12 vertices regular, N+6 with one valence-N corner)",
        "Cirak, Ortiz & Schroeder, Subdivision Surfaces: a New Paradigm for Thin-Shell Finite-Element Analysis, "
        "IJNME 47, 2000; Loop 1987; Stam 1998",
-       "E [Pa], nu [-], h [m] (membrane Eh/(1-nu^2) [N/m]); D = E h^3/(12(1-nu^2)) [N m] (or given); continuum "
-       "Kirchhoff-Love, no calibration; includes the membrane energy (do not add stvk); one-point quadrature; "
-       "boundary: reflected ghost vertices (pin the boundary: simply supported; also the next row: clamped)",
-       make_subdivision_shell_term},
+       "D = E h^3/(12(1-nu^2)) [N m] (or given), nu [-]; continuum Kirchhoff-Love, no calibration; one-point "
+       "quadrature; bending only: pair it with a membrane (COS00-membrane for the full shell, or stvk); boundary: "
+       "reflected ghost vertices (pin the boundary: simply supported; also the next row: clamped)",
+       make_subdivision_bending_term},
+      {"COS00-membrane", "Loop-subdivision thin shell membrane (StVK on the limit surface's metric)",
+       ModelKind::Membrane, "Loop patch: face control net (12 vertices regular, N+6 with one valence-N corner)",
+       "Cirak, Ortiz & Schroeder, IJNME 47, 2000",
+       "E [Pa], nu [-], h [m]: membrane stiffness E h/(1-nu^2) [N/m]; one-point quadrature",
+       make_subdivision_membrane_term},
       {"BHW94", "Breen et al. thread bending, circle through three grid nodes, linear moment law",
        ModelKind::Bending, "quad grid thread triple (3 nodes)",
        "Breen, House & Wozny, Predicting the Drape of Woven Cloth Using Interacting Particles, SIGGRAPH 1994",

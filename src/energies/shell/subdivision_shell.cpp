@@ -60,7 +60,9 @@ ShellPointRest point_rest(const Eigen::Matrix<double, 15, 1>& y, double weight, 
 }  // namespace
 
 SubdivisionShellTerm::SubdivisionShellTerm(const TriangleMesh& rest, const MeshTopology& topology,
-                                           SubdivisionShellParams params, ShellQuadrature quadrature) {
+                                           SubdivisionShellParams params, ShellQuadrature quadrature,
+                                           std::string name)
+    : name_(std::move(name)) {
   validate(params);
   const int num_vertices = rest.num_vertices();
   if (static_cast<int>(topology.one_rings.size()) != num_vertices)
@@ -158,7 +160,22 @@ void SubdivisionShellTerm::bind(const HessianPattern& pattern) {
 
 std::unique_ptr<TermBase> make_subdivision_shell_term(const ModelContext& context) {
   return std::make_unique<SubdivisionShellTerm>(context.rest, context.topology,
-                                                SubdivisionShellParams::from(context.material));
+                                                SubdivisionShellParams::from(context.material),
+                                                ShellQuadrature::OnePoint, "COS00 shell");
+}
+
+std::unique_ptr<TermBase> make_subdivision_bending_term(const ModelContext& context) {
+  SubdivisionShellParams params = SubdivisionShellParams::from(context.material);
+  params.membrane_stiffness = 0.0;
+  return std::make_unique<SubdivisionShellTerm>(context.rest, context.topology, params, ShellQuadrature::OnePoint,
+                                                "COS00");
+}
+
+std::unique_ptr<TermBase> make_subdivision_membrane_term(const ModelContext& context) {
+  SubdivisionShellParams params = SubdivisionShellParams::from(context.material);
+  params.bending_stiffness = 0.0;
+  return std::make_unique<SubdivisionShellTerm>(context.rest, context.topology, params, ShellQuadrature::OnePoint,
+                                                "COS00-membrane");
 }
 
 }  // namespace bendlab

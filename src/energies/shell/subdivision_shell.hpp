@@ -132,7 +132,7 @@ class SubdivisionShellTerm final : public TermBase {
   /// rest limit surface is degenerate (|ā1 × ā2| ≤ 1e-12 × |ā1||ā2|), and ParameterError for negative stiffnesses
   /// or ν outside (−1, 0.5).
   SubdivisionShellTerm(const TriangleMesh& rest, const MeshTopology& topology, SubdivisionShellParams params,
-                       ShellQuadrature quadrature = ShellQuadrature::OnePoint);
+                       ShellQuadrature quadrature = ShellQuadrature::OnePoint, std::string name = "COS00");
 
   const std::string& name() const override { return name_; }
   int num_elements() const { return num_elements_; }
@@ -160,7 +160,7 @@ class SubdivisionShellTerm final : public TermBase {
     std::apply([&](const auto&... b) { ((b.elements.empty() ? void() : f(*b.term, b.elements)), ...); }, buckets_);
   }
 
-  std::string name_ = "COS00";
+  std::string name_;
   int num_elements_ = 0;
   int stencil_size_ = 1;
   Buckets buckets_;
@@ -171,7 +171,15 @@ extern template class Term<SubdivisionShellElement<12>>;
 extern template class Term<SubdivisionShellElement<18>>;
 extern template class Term<SubdivisionShellElement<30>>;
 
-/// The `COS00` term (membrane and bending, one-point quadrature) on the context's rest mesh and material.
+/// The full shell, membrane and bending, one-point quadrature, on the context's rest mesh and material (a term
+/// named "COS00 shell"): what a shell problem solved with COS00 alone needs.
 std::unique_ptr<TermBase> make_subdivision_shell_term(const ModelContext& context);
+
+/// The registry's two halves of the same shell, so that a scene names what it models like every other pair of
+/// models: `COS00` is the bending energy only (combine it with any membrane: `stvk`, `neohookean` or
+/// `COS00-membrane`), `COS00-membrane` the membrane energy on the limit surface only. Together they equal
+/// make_subdivision_shell_term (each evaluates the patch, so the pair costs twice the full term).
+std::unique_ptr<TermBase> make_subdivision_bending_term(const ModelContext& context);
+std::unique_ptr<TermBase> make_subdivision_membrane_term(const ModelContext& context);
 
 }  // namespace bendlab

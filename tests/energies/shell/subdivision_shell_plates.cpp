@@ -45,7 +45,7 @@ double plate_coefficient(int n, Support support) {
   m.thickness = 0.01;
   m.areal_density = 1.0 / 9.81;  // q = ρ_A g = 1 Pa
   Objective objective(mesh.num_vertices());
-  objective.add_term(find_model("COS00").make(ModelContext{mesh, t, m}));
+  objective.add_term(make_subdivision_shell_term(ModelContext{mesh, t, m}));
   objective.add_term(find_model("gravity").make(ModelContext{mesh, t, m}));
   const Eigen::VectorXd x0 = as_dof_vector(mesh.V);
   Eigen::VectorXd g;
