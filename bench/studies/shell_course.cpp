@@ -2,7 +2,7 @@
 // bending model named on the command line (with the stvk membrane), written as docs/results/shell_course.csv and
 // a Markdown convergence table docs/results/shell_course.md.
 //
-//   build/bench/studies/shell_course [--models KL-midedge,GH+03] [--max-n 32] [--out docs/results]
+//   build/bench/studies/shell_course [--models KL-midedge,COS00,GH+03] [--max-n 32] [--out docs/results]
 //
 // A model the registry does not have, or whose factory rejects a problem's mesh, appears in the table as skipped
 // with the reason.
@@ -39,7 +39,7 @@ std::vector<std::string> split(const std::string& list) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string models_arg = "KL-midedge,GH+03", out_dir = "docs/results";
+  std::string models_arg = "KL-midedge,COS00,GH+03", out_dir = "docs/results";
   int max_n = 32;
   std::string command = "build/bench/studies/shell_course";
   for (int i = 1; i < argc; ++i) {
