@@ -18,7 +18,7 @@ Command add_study_command(CLI::App& app) {
   command->add_option("--out", o->out_directory, "output directory")->capture_default_str();
   command->add_option("--cusick-scene", o->cusick_scene, "the Cusick drape scene the drape problem varies")
       ->capture_default_str();
-  command->add_option("--problems", o->problems, "only these problems (cylinder, sphere_cap, cantilever, cusick)")
+  command->add_option("--problems", o->problems, "only these problems (cylinder, sphere_cap, plate_ss, plate_clamped, cantilever, scordelis_lo, cusick)")
       ->delimiter(',');
   command->add_option("--models", o->models, "only these model ids (default: the whole registry)")->delimiter(',');
   return {command, [o] {

@@ -8,6 +8,7 @@ add_library(bendlab_study
   sphere_cap_problem.cpp
   cantilever_problem.cpp
   cusick_problem.cpp
+  shell_course_problem.cpp
   study_runner.cpp
 )
 target_link_libraries(bendlab_study PUBLIC bendlab_scene)

@@ -19,6 +19,7 @@
 #include <bendlab/study/cantilever_problem.hpp>
 #include <bendlab/study/cusick_problem.hpp>
 #include <bendlab/study/cylinder_problem.hpp>
+#include <bendlab/study/shell_course_problem.hpp>
 #include <bendlab/study/sphere_cap_problem.hpp>
 
 namespace bendlab {
@@ -122,7 +123,10 @@ std::vector<std::unique_ptr<StudyProblem>> study_problems(const StudyOptions& op
   std::vector<std::unique_ptr<StudyProblem>> problems;
   problems.push_back(std::make_unique<CylinderProblem>());
   problems.push_back(std::make_unique<SphereCapProblem>());
+  problems.push_back(std::make_unique<ShellCourseProblem>(ShellCourseProblem::Kind::SimplySupportedPlate));
+  problems.push_back(std::make_unique<ShellCourseProblem>(ShellCourseProblem::Kind::ClampedPlate));
   problems.push_back(std::make_unique<CantileverProblem>());
+  problems.push_back(std::make_unique<ShellCourseProblem>(ShellCourseProblem::Kind::ScordelisLo));
   problems.push_back(std::make_unique<CusickProblem>(options.cusick_scene, options.out_directory + "/cusick_runs"));
   return problems;
 }

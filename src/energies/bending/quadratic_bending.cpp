@@ -2,6 +2,10 @@
 
 #include <bendlab/energies/bending/hinge_rest.hpp>
 
+#include <cmath>
+
+#include <bendlab/common/error.hpp>
+
 namespace bendlab {
 
 template class Term<QuadraticBending>;
@@ -9,6 +13,12 @@ template class QuadraticTerm<QuadraticBending>;
 
 QuadraticBending::Rest QuadraticBending::make_rest(const Eigen::Matrix<double, 12, 1>& x, const Params&) {
   const HingeRestGeometry g = hinge_rest_geometry(x);  // rejects degenerate rest triangles
+  // A curved rest hinge would have E(x̄) > 0 and a rest force (header): refuse it rather than return a model
+  // whose rest state is not an equilibrium. 1e-6 rad is far above the round-off of a flat mesh's angle (~1e-15)
+  // and far below any intended rest curvature.
+  if (std::abs(g.angle) > 1e-6)
+    throw ParameterError(detail::concat("BWH+06 needs a flat rest state; this rest hinge is bent by ", g.angle,
+                                        " rad (use GH+03, KL-midedge or COS00 for curved rest shapes)"));
   const Eigen::Vector3d e = x.segment<3>(3) - x.segment<3>(0);
   const Eigen::Vector3d a = x.segment<3>(6) - x.segment<3>(0);
   const Eigen::Vector3d b = x.segment<3>(9) - x.segment<3>(0);

@@ -16,8 +16,9 @@
 /// Evaluation: E is exactly quadratic in x, so the registry builds a QuadraticTerm (core/quadratic_term.hpp),
 /// which assembles Q once from this energy by Jets at the rest state and then evaluates ½xᵀQx, Qx and Q.
 /// Stencil: hinge (x0, x1, x2, x3) (mesh/topology.hpp); 9 edge-vector variables.
-/// Rest state: flat only. For a curved rest hinge K̄ is built from the rest angles all the same, but the rest
-/// state then has energy E(x̄) > 0 and a non-zero force; E stays rotation invariant (|R v| = |v|). The variant
+/// Rest state: flat only; make_rest refuses a rest hinge bent by more than 1e-6 rad (ParameterError naming the
+/// element). For a curved rest hinge K̄ could be built from the rest angles all the same, but the rest
+/// state would then have energy E(x̄) > 0 and a non-zero force; E stays rotation invariant (|R v| = |v|). The variant
 /// |v(x) − v(x̄)|² would vanish at rest but is not rotation invariant. Neither is a curved-rest model; see Garg
 /// et al., "Cubic shells", SCA 2007.
 /// Weaknesses: only valid for (near-)isometric deformations of a flat sheet — stretching changes the energy

@@ -115,18 +115,12 @@ TEST_CASE("BWH+06: rest states, rigid motions and the constant Hessian", "[energ
     CHECK(std::abs(objective.value(test::hinge(0.0))) <= 1e-26 * params().k * 3.0);
     test::require_rigid_motion_invariance(objective, test::perturbed(test::hinge(0.3), 3e-3, rng), rng);
   }
-  SECTION("curved rest: the rest state has energy and force; still rotation invariant") {
-    // K̄ from the rest angles of a hinge folded by 0.6 rad no longer annihilates that hinge: E(x̄) equals the
-    // energy of the flat-rest model folded by 0.6 (same rest angles and areas). |R v| = |v|, so E stays
-    // rotation invariant — ../shared/MODELS.md's "not rotation invariant" holds only for the variant
-    // |v(x) − v(x̄)|², which this is not.
-    const Objective curved = element(test::hinge(0.6));
-    CHECK(curved.value(test::hinge(0.6)) == Approx(element(test::hinge(0.0)).value(test::hinge(0.6))).epsilon(1e-12));
-    CHECK(curved.value(test::hinge(0.6)) > 0.0);
-    Eigen::VectorXd g;
-    curved.gradient(test::hinge(0.6), g);
-    CHECK(g.norm() > 0.0);
-    test::require_rigid_motion_invariance(curved, test::perturbed(test::hinge(0.6), 3e-3, rng), rng);
+  SECTION("curved rest: refused, naming the element") {
+    // A curved rest hinge would give the rest state energy and a force (K̄ from its rest angles does not
+    // annihilate it), so the model refuses rest hinges bent by more than 1e-6 rad.
+    using Catch::Matchers::Contains;
+    CHECK_THROWS_WITH(element(test::hinge(0.6)), Contains("element 0") && Contains("flat rest state"));
+    CHECK_NOTHROW(element(test::hinge(1e-9)));  // round-off-flat is flat
   }
   SECTION("the Hessian does not depend on the state") {
     const Objective objective = element(test::hinge(0.0));
