@@ -23,12 +23,7 @@ namespace bendlab {
 struct StVKTriangle {
   using Variables = DeformationGradient;
 
-  struct Params {
-    double lambda;     ///< plane-stress Lamé λ, Pa
-    double mu;         ///< shear modulus μ, Pa
-    double thickness;  ///< h, m
-    static Params from(const Material& m) { return {m.lame_lambda(), m.lame_mu(), m.thickness}; }
-  };
+  using Params = PlaneStressParams;
 
   using Rest = TriangleRest;
   static Rest make_rest(const Eigen::Matrix<double, 9, 1>& x, const Params&) { return make_triangle_rest(x); }

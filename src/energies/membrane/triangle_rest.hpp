@@ -1,12 +1,23 @@
 #pragma once
 /// \file
-/// The rest data of a constant-strain membrane triangle (stvk, neohookean): the inverse of its rest edge vectors
-/// in a 2-D frame of the rest triangle, and its rest area. Shared so that every membrane model reads its rest
-/// triangle — and refuses a sliver — the same way.
+/// What the constant-strain membrane triangles (stvk, neohookean) share: the plane-stress constants they read from
+/// the material, and the rest data of a triangle — the inverse of its rest edge vectors in a 2-D frame of the
+/// rest triangle, and its rest area — so that every membrane model reads its rest triangle, and refuses a sliver,
+/// the same way.
 
 #include <Eigen/Core>
 
+#include <bendlab/energies/core/material.hpp>
+
 namespace bendlab {
+
+/// Plane-stress constants of an isotropic membrane (SI).
+struct PlaneStressParams {
+  double lambda;     ///< plane-stress Lamé λ = Eν/(1−ν²), Pa
+  double mu;         ///< shear modulus μ = E/(2(1+ν)), Pa
+  double thickness;  ///< h, m
+  static PlaneStressParams from(const Material& m) { return {m.lame_lambda(), m.lame_mu(), m.thickness}; }
+};
 
 struct TriangleRest {
   Eigen::Matrix2d dm_inverse;  ///< D_m⁻¹, the inverse of the rest edge vectors in the rest triangle's frame, 1/m

@@ -4,24 +4,14 @@
 
 #include <catch2/catch.hpp>
 
+#include "membrane/fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace bendlab;
 
 namespace {
-Material cloth() {
-  Material m;
-  m.youngs_modulus = 2.0e6;
-  m.poisson_ratio = 0.3;
-  m.thickness = 5e-4;
-  return m;
-}
-// A generic rest triangle (not in a coordinate plane, no special angles), edge lengths ~1 cm.
-Eigen::VectorXd rest_triangle() {
-  Eigen::VectorXd x(9);
-  x << 0.001, 0.002, -0.001, 0.011, 0.003, 0.002, 0.004, 0.012, 0.001;
-  return x;
-}
+Material cloth() { return test::membrane_cloth(); }
+Eigen::VectorXd rest_triangle() { return test::generic_rest_triangle(); }
 }  // namespace
 
 TEST_CASE("stvk: derivatives pass the Taylor tests", "[energies][membrane]") {
