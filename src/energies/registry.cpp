@@ -150,4 +150,10 @@ const ModelInfo& find_model(const std::string& id) {
   throw ParameterError(detail::concat("unknown model id '", id, "'; valid ids: ", valid));
 }
 
+Objective make_objective(const ModelContext& context, const std::vector<std::string>& model_ids) {
+  Objective objective(context.rest.num_vertices());
+  for (const std::string& id : model_ids) objective.add_term(find_model(id).make(context));
+  return objective;
+}
+
 }  // namespace bendlab

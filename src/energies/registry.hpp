@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <bendlab/energies/core/model.hpp>
+#include <bendlab/energies/core/objective.hpp>
 
 namespace bendlab {
 
@@ -37,5 +38,10 @@ void register_model(ModelInfo model);
 
 /// The model with this id; throws ParameterError listing the valid ids.
 const ModelInfo& find_model(const std::string& id);
+
+/// The Objective over the context's rest mesh with one term per model id, in order — e.g. a membrane and a
+/// bending model, {"stvk", "GH+03"}. Throws what find_model and the models' factories throw (ParameterError for
+/// an unknown id or a missing quad grid, MeshError naming the element the rest mesh fails at).
+Objective make_objective(const ModelContext& context, const std::vector<std::string>& model_ids);
 
 }  // namespace bendlab

@@ -168,9 +168,7 @@ ShellResult solve_shell_problem(const ShellProblem& problem, const std::string& 
   const MeshTopology topology = build_topology(problem.mesh.F, problem.mesh.num_vertices());
   Objective objective(problem.mesh.num_vertices());
   try {
-    const ModelContext context{problem.mesh, topology, problem.material};
-    objective.add_term(find_model("stvk").make(context));
-    objective.add_term(find_model(model_id).make(context));
+    objective = make_objective(ModelContext{problem.mesh, topology, problem.material}, {"stvk", model_id});
   } catch (const ParameterError& e) {
     r.skipped = e.what();
     return r;

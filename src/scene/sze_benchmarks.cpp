@@ -39,10 +39,7 @@ std::vector<TipPoint> sze_cantilever_path(const std::string& model_id, int nx, i
     load[3 * v + 2] = kMaxLoad / ny * (corner ? 0.5 : 1.0);
   }
   const MeshTopology topology = build_topology(mesh.F, mesh.num_vertices());
-  Objective objective(mesh.num_vertices());
-  const ModelContext context{mesh, topology, material};
-  objective.add_term(find_model("stvk").make(context));
-  objective.add_term(find_model(model_id).make(context));
+  const Objective objective = make_objective(ModelContext{mesh, topology, material}, {"stvk", model_id});
   const ObjectiveFunction internal(objective);
   const DofMap dofs(objective.num_dofs(), fixed);
   const Eigen::VectorXd rest = as_dof_vector(mesh.V);
@@ -92,10 +89,7 @@ std::vector<SlitPlatePoint> sze_slit_annulus_path(const std::string& model_id, i
     if (radius > kOuter - 1e-9) b = v;
   }
   const MeshTopology topology = build_topology(mesh.F, mesh.num_vertices());
-  Objective objective(mesh.num_vertices());
-  const ModelContext context{mesh, topology, material};
-  objective.add_term(find_model("stvk").make(context));
-  objective.add_term(find_model(model_id).make(context));
+  const Objective objective = make_objective(ModelContext{mesh, topology, material}, {"stvk", model_id});
   const ObjectiveFunction internal(objective);
   const DofMap dofs(objective.num_dofs(), fixed);
   const Eigen::VectorXd rest = as_dof_vector(mesh.V);

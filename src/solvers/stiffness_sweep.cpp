@@ -46,10 +46,7 @@ StiffnessRun run_stiffness_case(const ModelInfo& bending, double ratio) {
   Material material;  // E h = 2e6 Pa × 5e-4 m = 1000 N/m, ν = 0.3, ρ_A = 0.2 kg/m²
   material.bending_stiffness_override = material.youngs_modulus * material.thickness * kSide * kSide / ratio;
   const ModelContext context{mesh, topology, material, &grid};
-  Objective objective(mesh.num_vertices());
-  objective.add_term(find_model("stvk").make(context));
-  objective.add_term(bending.make(context));
-  objective.add_term(find_model("gravity").make(context));
+  const Objective objective = make_objective(context, {"stvk", bending.id, "gravity"});
 
   std::vector<int> clamped;  // rows j = 0 and 1: vertex j·(nx+1) + i
   for (int v = 0; v < 2 * (kCells + 1); ++v) clamped.push_back(v);

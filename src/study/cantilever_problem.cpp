@@ -90,11 +90,9 @@ StudyRun CantileverProblem::run(const ModelInfo& model, const std::string& patte
   const Material material = strip_material();
   const Clock::time_point start = Clock::now();
 
-  Objective internal(rest.num_vertices());
-  internal.add_term(find_model("stvk").make(ModelContext{rest, topology, material, &grid}));
-  internal.add_term(model.make(ModelContext{rest, topology, material, &grid}));
-  Objective weight(rest.num_vertices());
-  weight.add_term(find_model("gravity").make(ModelContext{rest, topology, material, &grid}));
+  const ModelContext context{rest, topology, material, &grid};
+  const Objective internal = make_objective(context, {"stvk", model.id});
+  const Objective weight = make_objective(context, {"gravity"});
   Eigen::VectorXd x = as_dof_vector(rest.V);
   const Eigen::VectorXd load = constant_load(weight, x);
 

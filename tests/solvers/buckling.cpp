@@ -47,9 +47,7 @@ Buckled buckle(const std::string& model, double c, int nx) {
   const MeshTopology topology = build_topology(mesh.F, mesh.num_vertices());
   const QuadGrid grid = quad_grid_view(nx, ny);  // for the grid (thread) models
   const ModelContext context{mesh, topology, material, &grid};
-  Objective objective(mesh.num_vertices());
-  objective.add_term(find_model("stvk").make(context));
-  objective.add_term(find_model(model).make(context));
+  const Objective objective = make_objective(context, {"stvk", model});
   std::vector<int> clamped;
   for (int j = 0; j <= ny; ++j)
     for (int i : {0, 1, nx - 1, nx}) clamped.push_back(j * (nx + 1) + i);
