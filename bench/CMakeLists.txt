@@ -12,3 +12,8 @@ target_link_libraries(bench_assembly PRIVATE bendlab_energies benchmark::benchma
 # Newton linear solves (factorization with and without the symbolic analysis, solve) at 10k, 100k, 1M DOFs.
 add_executable(bench_linear_solvers linear_solvers.cpp)
 target_link_libraries(bench_linear_solvers PRIVATE bendlab_solvers benchmark::benchmark_main)
+
+# Per-element value / gradient / Hessian / Hessian+PSD (force models: force / force Jacobian) of every model in
+# the registry, one thread, on the sheet of model_sheet.hpp.
+add_executable(bench_models model_elements.cpp)
+target_link_libraries(bench_models PRIVATE bendlab_energies benchmark::benchmark)
