@@ -54,9 +54,9 @@ def header(title, data, path, text, columns):
             "| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
 
 
-def element_section(data, path):
+def element_section(data, path, title):
     m = medians(data)
-    lines = ["## Per-element derivatives (one thread)", "", context_lines(data, path), "",
+    lines = [f"## {title}", "", context_lines(data, path), "",
              "Median CPU time per element. `core` is what the library runs (ElementEvaluator, "
              "src/energies/core/element_energy.hpp); `hand` the hand-derived reference of bench/hand_derived.hpp, "
              "equal to the core to 1e-10 relative (tests/energies/core/hand_derived.cpp); the other strategies are "
@@ -104,9 +104,54 @@ def element_section(data, path):
     return lines
 
 
-def assembly_section(data, path):
+def models_section(data, path, title):
+    """One row per catalogue model (bench/model_elements.cpp), in registry order: its term's cost per element."""
     m = medians(data)
-    lines = header("Assembly: energy + gradient + Hessian of a sheet (StVK + GH+03)", data, path,
+    lines = header(title, data, path,
+                   "bench/model_elements.cpp: every model of the registry, its term built on a 24 × 24-cell jittered "
+                   "sheet (bench/model_sheet.hpp: 24 cm, gently curved rest, or flat for the models that refuse a "
+                   "curved one; deformed by a tighter roll in another direction and ±0.5 mm of noise). Each time is "
+                   "the median CPU time of one evaluation of the whole term divided by its number of elements "
+                   "(1 / items_per_second), so it includes the scatter into the global gradient and into a bound "
+                   "Hessian pattern (TermBase::add_hessian) — what assembly pays per element on one thread. A "
+                   "model with several element kinds (the one-ring and Loop-patch buckets) is timed per element of "
+                   "its term. BWH+06 and KP-linear are quadratic terms (core/quadratic_term.hpp: value, gradient "
+                   "and Hessian from a constant matrix assembled once, whose PSD projection re-evaluates the "
+                   "element Hessians); BMF03 is a force model, timed for its force and force Jacobian. Command: "
+                   "`build/bench/bench_models --benchmark_repetitions=N --benchmark_report_aggregates_only=true` "
+                   "(scripts/bench; the program runs one thread whatever OMP_NUM_THREADS says).",
+                   ["model", "stencil", "stencil vertices", "elements", "rest", "value", "gradient", "Hessian",
+                    "Hessian + PSD", "PSD cost (H+PSD − H) / H"])
+    per_element = {}
+    info = {}
+    for name, b in m.items():
+        f = re.match(r"model/(.+)/(value|gradient|hessian|hessian_psd|force|force_jacobian)$", name)
+        if not f or not b.get("items_per_second"):
+            continue
+        model, quantity = f.groups()
+        per_element[(model, quantity)] = 1e9 / b["items_per_second"]
+        rest, _, stencil = b.get("label", "").partition(" rest: ")
+        info.setdefault(model, (stencil.replace("|", "\\|") or "?", rest or "?", int(b["stencil_vertices"]),
+                                int(b["elements"])))
+
+    def cell(model, quantity, prefix=""):
+        t = per_element.get((model, quantity))
+        return prefix + fmt_ns(t) if t is not None else "—"
+
+    for model, (stencil, rest, vertices, elements) in info.items():
+        if (model, "force") in per_element:
+            cells = [cell(model, "force", "force "), "—", cell(model, "force_jacobian", "Jacobian "), "—", "—"]
+        else:
+            h, p = per_element.get((model, "hessian")), per_element.get((model, "hessian_psd"))
+            cells = [cell(model, "value"), cell(model, "gradient"), cell(model, "hessian"),
+                     cell(model, "hessian_psd"), f"{(p - h) / h:.2f}" if h and p else "—"]
+        lines.append(f"| {model} | {stencil} | {vertices} | {elements:,} | {rest} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def assembly_section(data, path, title):
+    m = medians(data)
+    lines = header(title, data, path,
              "bench/assembly.cpp: a regular 1 m × 1 m sheet at a smooth ripple; the Hessian pattern is built once "
              "and its values written in place (Objective::hessian); median wall time of one evaluation. Memory: "
              "`Hessian MB` is the compressed matrix (8-byte values + 4-byte row indices), `peak RSS` the process "
@@ -130,10 +175,10 @@ def assembly_section(data, path):
     return lines
 
 
-def linear_section(data, path):
+def linear_section(data, path, title):
     m = medians(data)
     names = ["cholmod-simplicial", "cholmod-supernodal", "eigen-ldlt", "cg (diagonal)"]
-    lines = header("Newton linear solves on cloth Hessians", data, path,
+    lines = header(title, data, path,
              "bench/linear_solvers.cpp: A = H_psd + M/Δt² of the benchmark sheet (Δt = 0.01 s), 2 threads; "
              "median wall time. `refactorize` reuses the symbolic analysis (what every Newton iteration and time "
              "step after the first pays; LinearSolver does this whenever the pattern is unchanged).",
@@ -155,6 +200,15 @@ def linear_section(data, path):
     return lines
 
 
+# Template placeholder, JSON name (bench/results/<host>-<name>.json), section title, generator.
+SECTIONS = [
+    ("ELEMENTS", "elements", "Per-element derivatives (one thread)", element_section),
+    ("MODELS", "models", "Per-element cost of every model (one thread)", models_section),
+    ("ASSEMBLY", "assembly", "Assembly: energy + gradient + Hessian of a sheet (StVK + GH+03)", assembly_section),
+    ("LINEAR", "linear_solvers", "Newton linear solves on cloth Hessians", linear_section),
+]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--host", required=True)
@@ -163,12 +217,13 @@ def main():
     with open(os.path.join(ROOT, "scripts", "performance_doc.md.in")) as f:
         template = f.read()
     sections = {}
-    for key, fn in (("ELEMENTS", element_section), ("ASSEMBLY", assembly_section), ("LINEAR", linear_section)):
+    for key, name, title, fn in SECTIONS:
         try:
-            data, path = load(args.host, key.lower() if key != "LINEAR" else "linear_solvers")
-            sections[key] = "\n".join(fn(data, path))
+            data, path = load(args.host, name)
+            sections[key] = "\n".join(fn(data, path, title))
         except FileNotFoundError as e:
-            sections[key] = f"(no results: {e.filename} is missing; run scripts/bench)"
+            sections[key] = (f"## {title}\n\nNot measured yet: `{os.path.relpath(e.filename, ROOT)}` is missing; "
+                             "run scripts/bench.")
     for key, text in sections.items():
         template = template.replace("@" + key + "@", text)
     with open(os.path.join(ROOT, args.output), "w") as f:
