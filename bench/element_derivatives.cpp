@@ -93,6 +93,10 @@ void hessian_nested_jet_reduced(benchmark::State& s) {
   run<E>(s, [](auto& f, auto& g, auto& h) { return bench::nested_jet_reduced<E>(f.q, f.rest_data, f.params, g, h); });
 }
 template <class E>
+void hessian_second_order_base(benchmark::State& s) {
+  run<E>(s, [](auto& f, auto& g, auto& h) { return bench::second_order_base<E>(f.q, f.rest_data, f.params, g, h); });
+}
+template <class E>
 void hessian_vector_product(benchmark::State& s) {
   run<E>(s, [](auto& f, auto& g, auto&) {
     const typename ElementTraits<E>::DofVector d = ElementTraits<E>::DofVector::Ones();
@@ -109,11 +113,13 @@ void stvk_hessian_hand(benchmark::State& s) {
   run<StVKTriangle>(s, [](auto& f, auto& g, auto& h) { return bench::stvk_hand(f.q, f.rest_data, f.params, g, h); });
 }
 
-// The PSD projection alone: of the reduced Hessian ∇²ψ (what the core projects) and of the full 3N×3N one.
-template <class E, bool kReduced, bool kCholeskyFirst = true>
+// The PSD projection alone: of the Hessian in the linear reduced variables (edge vectors, F: what the core
+// projected before the primitives) and of the full 3N×3N one.
+template <class Model, bool kReduced, bool kCholeskyFirst = true>
 void psd_projection(benchmark::State& state) {
+  using E = bench::LinearForm<Model>;
   using Tr = ElementTraits<E>;
-  auto f = make<E>();
+  auto f = make<Model>();
   typename Tr::DofVector g;
   typename Tr::DofMatrix h;
   ElementEvaluator<E>::hessian(f.q, f.rest_data, f.params, g, h, false);
@@ -148,6 +154,7 @@ void psd_projection(benchmark::State& state) {
   BENCHMARK(hessian_core<E, true>)->Name(name "/hessian_psd/core");          \
   BENCHMARK(hessian_nested_jet_full<E>)->Name(name "/hessian/nested_jet_full"); \
   BENCHMARK(hessian_nested_jet_reduced<E>)->Name(name "/hessian/nested_jet_reduced"); \
+  BENCHMARK(hessian_second_order_base<E>)->Name(name "/hessian/second_order_base"); \
   BENCHMARK(hessian_vector_product<E>)->Name(name "/hessian_vector/nested_jet_1"); \
   BENCHMARK(psd_projection<E, true>)->Name(name "/psd/reduced");             \
   BENCHMARK(psd_projection<E, true, false>)->Name(name "/psd/reduced_eigen_only"); \

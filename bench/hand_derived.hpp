@@ -4,14 +4,14 @@
 /// core (bench/element_derivatives.cpp) and checked equal to it (tests/energies/core/hand_derived.cpp). Not
 /// library code: the library derives every derivative from the energy's single templated source.
 ///
-///  - GH+03 hinge, E = k_B w (θ − θ̄)² (energies/bending/discrete_shells.hpp), with the dihedral-angle gradient
-///    of Bridson, Marino & Fedkiw (SCA 2003, §4: apex terms along the face normals over the heights, edge terms
-///    by the apexes' projections onto the edge) and its Hessian obtained by differentiating that gradient once
-///    more, in the edge vectors (e, a, b) = (x1 − x0, x2 − x0, x3 − x0).
+///  - GH+03 hinge, E = k_B w (θ − θ̄)² (energies/bending/discrete_shells.hpp): the chain rule through θ written
+///    by hand on the closed-form derivatives of θ that the core itself uses (core/primitives.hpp, HingeAngle;
+///    checked against AD of θ in tests/energies/core/primitives.cpp). Since the core takes θ's derivatives in
+///    closed form too, this yardstick measures what the AD of ψ(θ) and the generic machinery add.
 ///  - StVK triangle, W = hĀ[λ/2 (tr G)² + μ tr G²] (energies/membrane/stvk_triangle.hpp), with the first
 ///    Piola–Kirchhoff stress P = F S, S = λ tr G I + 2μ G, and its derivative ∂P/∂F written per column pair of F
 ///    (Bonet & Wood, Nonlinear Continuum Mechanics for FEA, §6.4), pulled back by F = Ds Dm⁻¹.
-/// Both pull their ∇²ψ back to the DOFs with the core's structured pull-back (variables.hpp), so that the
+/// Both pull their derivatives back to the DOFs with the core's structured pull-back (variables.hpp), so that the
 /// benchmark compares the cost of ∇²ψ.
 /// Stencils and units as in the models: q in m, energy in J, gradient in J/m, Hessian in J/m².
 
@@ -19,7 +19,6 @@
 #include <numbers>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include <bendlab/energies/bending/discrete_shells.hpp>
 #include <bendlab/energies/membrane/stvk_triangle.hpp>
@@ -28,75 +27,24 @@
 
 namespace bendlab::bench {
 
-/// The cross-product matrix [v]× with [v]× u = v × u.
-inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
-
 /// Energy, gradient g (12) and Hessian h (12×12) of one GH+03 hinge at q = (x0, x1, x2, x3).
 inline double discrete_shells_hand(const Eigen::Matrix<double, 12, 1>& q, const DiscreteShells::Rest& rest,
                                    const DiscreteShells::Params& params, Eigen::Matrix<double, 12, 1>& g,
                                    Eigen::Matrix<double, 12, 12>& h) {
-  using Eigen::Matrix3d;
-  using Eigen::Vector3d;
-  const Vector3d e = q.segment<3>(3) - q.segment<3>(0);
-  const Vector3d a = q.segment<3>(6) - q.segment<3>(0);
-  const Vector3d b = q.segment<3>(9) - q.segment<3>(0);
-  const Vector3d n0 = e.cross(a);  // face (x0, x1, x2), |n0| = 2 A0
-  const Vector3d n1 = b.cross(e);  // face (x1, x0, x3)
-  const double le2 = e.squaredNorm(), le = std::sqrt(le2);
-  const double m0 = n0.squaredNorm(), m1 = n1.squaredNorm();
-  double theta = std::atan2(n0.cross(n1).dot(e) / le, n0.dot(n1)) - rest.rest_angle;
+  // θ and its closed-form derivatives in the edge vectors z = (x1 − x0, x2 − x0, x3 − x0): the core's primitive.
+  const Eigen::Matrix<double, 9, 1> z = EdgeVectorsFromFirst<4>::reduce(rest, q);
+  const HingeAngle::Linearization lin = HingeAngle::linearize(z, rest, true);
+  double theta = lin.y[0] - rest.rest_angle;
   if (theta > std::numbers::pi) theta -= 2.0 * std::numbers::pi;  // wrap_angle of geometry.hpp
   if (theta <= -std::numbers::pi) theta += 2.0 * std::numbers::pi;
-
-  // ∂θ/∂a = −|e| n0/|n0|², ∂θ/∂b = −|e| n1/|n1|² (the apex terms: unit normal over the height, signed for
-  // hinge_angle's convention), ∂θ/∂e = −s_a ∂θ/∂a − s_b ∂θ/∂b with s = (apex·e)/|e|² its projection on the edge.
-  const Vector3d ga = -le / m0 * n0;
-  const Vector3d gb = -le / m1 * n1;
-  const double sa = a.dot(e) / le2, sb = b.dot(e) / le2;
-  const Vector3d ge = -sa * ga - sb * gb;
-
-  // Derivative of u/|u|²: (I − 2ûûᵀ)/|u|².
-  const auto d_normalized = [](const Vector3d& u, double m) {
-    return Matrix3d((Matrix3d::Identity() - 2.0 / m * u * u.transpose()) / m);
-  };
-  const Matrix3d p0 = d_normalized(n0, m0), p1 = d_normalized(n1, m1);
-  const Vector3d eh = e / le;
-  // ∂n0/∂a = [e]×, ∂n0/∂e = −[a]×; ∂n1/∂b = −[e]×, ∂n1/∂e = [b]×.
-  const Matrix3d ex = cross_matrix(e);
-  const Matrix3d haa = -le * p0 * ex;
-  const Matrix3d hbb = le * p1 * ex;
-  const Matrix3d hae = -(n0 / m0) * eh.transpose() + le * p0 * cross_matrix(a);  // ∂(∂θ/∂a)/∂e
-  const Matrix3d hbe = -(n1 / m1) * eh.transpose() - le * p1 * cross_matrix(b);  // ∂(∂θ/∂b)/∂e
-  const Vector3d dsa_de = (a - 2.0 * sa * e) / le2, dsb_de = (b - 2.0 * sb * e) / le2;
-  const Matrix3d hea = -ga * e.transpose() / le2 - sa * haa;  // ∂(∂θ/∂e)/∂a
-  const Matrix3d heb = -gb * e.transpose() / le2 - sb * hbb;
-  const Matrix3d hee = -ga * dsa_de.transpose() - sa * hae - gb * dsb_de.transpose() - sb * hbe;
-
-  // E = c (θ − θ̄)², c = k_B w: ∇E = 2cθ∇θ, ∇²E = 2c(∇θ∇θᵀ + θ∇²θ), in y = (e, a, b).
+  // E = c (θ − θ̄)², c = k_B w: ∇E = 2cθ∇θ, ∇²E = 2c(∇θ∇θᵀ + θ∇²θ).
   const double c = params.k_bend * rest.weight;
-  Eigen::Matrix<double, 9, 1> gy;
-  gy << ge, ga, gb;
-  Eigen::Matrix<double, 9, 9> hy;
-  hy.block<3, 3>(0, 0) = hee;
-  hy.block<3, 3>(0, 3) = hea;
-  hy.block<3, 3>(0, 6) = heb;
-  hy.block<3, 3>(3, 0) = hea.transpose();
-  hy.block<3, 3>(3, 3) = haa;
-  hy.block<3, 3>(3, 6).setZero();
-  hy.block<3, 3>(6, 0) = heb.transpose();
-  hy.block<3, 3>(6, 3).setZero();
-  hy.block<3, 3>(6, 6) = hbb;
-  hy = 2.0 * c * (gy * gy.transpose() + theta * hy);
-  gy *= 2.0 * c * theta;
-
-  // Pull back through y = (x1 − x0, x2 − x0, x3 − x0) with the core's structured pull-back (variables.hpp: the
-  // same linear algebra for hand and AD, so the comparison is about ∇²ψ; nested_jet_full checks the pull-back).
-  g = EdgeVectorsFromFirst<4>::pull_back_gradient(rest, gy);
-  EdgeVectorsFromFirst<4>::pull_back_hessian(rest, hy, h);
+  const Eigen::Matrix<double, 9, 1> gz = (2.0 * c * theta) * lin.gradient;
+  const Eigen::Matrix<double, 9, 9> hz = (2.0 * c) * (lin.gradient * lin.gradient.transpose() + theta * lin.hessian);
+  // Pull back through z with the core's structured pull-back (variables.hpp: the same linear algebra for hand
+  // and AD, so the comparison is about the derivatives of ψ; nested_jet_full checks the pull-back).
+  g = EdgeVectorsFromFirst<4>::pull_back_gradient(rest, gz);
+  EdgeVectorsFromFirst<4>::pull_back_hessian(rest, hz, h);
   return c * theta * theta;
 }
 

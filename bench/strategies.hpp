@@ -7,8 +7,11 @@
 ///                         (the core until the second-order scalar replaced it);
 ///   - hessian_vector:     one Hessian-vector product H d by Jet<Jet<double, W>, 1> (forward over forward in a
 ///                         single direction), the unit of work of a matrix-free Newton–CG solve.
-/// The core's ElementEvaluator::hessian (the second-order scalar of core/second_order.hpp over the reduced
-/// variables, structured pull-back of core/variables.hpp) is benchmarked directly.
+///   - second_order_base:  the second-order scalar over the linear base variables of a primitive (edge vectors,
+///                         F), i.e. AD through θ(z) or C(z) instead of their closed forms (the core before the
+///                         primitives of core/primitives.hpp).
+/// For a model on primitive variables every strategy differentiates the whole energy ψ(Y(z)) (InBaseVariables,
+/// element_energy.hpp), primitive included. The core's ElementEvaluator::hessian is benchmarked directly.
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -17,11 +20,33 @@
 
 namespace bendlab::bench {
 
+/// The model's energy over linear variables: the model itself, or the model in its primitive's base variables.
+template <class Model>
+struct LinearFormOf {
+  using type = Model;
+};
+template <class Model>
+  requires PrimitiveVariables<typename Model::Variables>
+struct LinearFormOf<Model> {
+  using type = InBaseVariables<Model>;
+};
+template <class Model>
+using LinearForm = typename LinearFormOf<Model>::type;
+
+/// The second-order scalar over the linear (base) variables, with their structured pull-back.
+template <class Model>
+double second_order_base(const typename ElementTraits<Model>::DofVector& q, const typename Model::Rest& rest,
+                         const typename Model::Params& params, typename ElementTraits<Model>::DofVector& g,
+                         typename ElementTraits<Model>::DofMatrix& h) {
+  return ElementEvaluator<LinearForm<Model>>::hessian(q, rest, params, g, h);
+}
+
 /// Nested Jets over all 3N DOFs, the reduced variables formed from Jets (y = J q is linear).
-template <class E>
-double nested_jet_full(const typename ElementTraits<E>::DofVector& q, const typename E::Rest& rest,
-                       const typename E::Params& params, typename ElementTraits<E>::DofVector& g,
-                       typename ElementTraits<E>::DofMatrix& h) {
+template <class Model>
+double nested_jet_full(const typename ElementTraits<Model>::DofVector& q, const typename Model::Rest& rest,
+                       const typename Model::Params& params, typename ElementTraits<Model>::DofVector& g,
+                       typename ElementTraits<Model>::DofMatrix& h) {
+  using E = LinearForm<Model>;
   using Tr = ElementTraits<E>;
   constexpr int kW = (Tr::kNumDofs + 3) / 4 * 4;
   using Inner = ceres::Jet<double, kW>;
@@ -48,10 +73,11 @@ double nested_jet_full(const typename ElementTraits<E>::DofVector& q, const type
 }
 
 /// Nested Jets over the reduced variables, then the dense pull-back Jᵀ ∇²ψ J (the core before this change).
-template <class E>
-double nested_jet_reduced(const typename ElementTraits<E>::DofVector& q, const typename E::Rest& rest,
-                          const typename E::Params& params, typename ElementTraits<E>::DofVector& g,
-                          typename ElementTraits<E>::DofMatrix& h) {
+template <class Model>
+double nested_jet_reduced(const typename ElementTraits<Model>::DofVector& q, const typename Model::Rest& rest,
+                          const typename Model::Params& params, typename ElementTraits<Model>::DofVector& g,
+                          typename ElementTraits<Model>::DofMatrix& h) {
+  using E = LinearForm<Model>;
   using Tr = ElementTraits<E>;
   using Inner = ceres::Jet<double, Tr::kJetWidth>;
   using Outer = ceres::Jet<Inner, Tr::kJetWidth>;
@@ -76,10 +102,11 @@ double nested_jet_reduced(const typename ElementTraits<E>::DofVector& q, const t
 }
 
 /// The Hessian-vector product H d (J/m²·m) and the energy, by one forward-over-forward pass in direction d.
-template <class E>
-double hessian_vector(const typename ElementTraits<E>::DofVector& q, const typename ElementTraits<E>::DofVector& d,
-                      const typename E::Rest& rest, const typename E::Params& params,
-                      typename ElementTraits<E>::DofVector& hd) {
+template <class Model>
+double hessian_vector(const typename ElementTraits<Model>::DofVector& q, const typename ElementTraits<Model>::DofVector& d,
+                      const typename Model::Rest& rest, const typename Model::Params& params,
+                      typename ElementTraits<Model>::DofVector& hd) {
+  using E = LinearForm<Model>;
   using Tr = ElementTraits<E>;
   using Inner = ceres::Jet<double, Tr::kJetWidth>;
   using Outer = ceres::Jet<Inner, 1>;

@@ -58,21 +58,27 @@ def element_section(data, path, title):
     m = medians(data)
     lines = [f"## {title}", "", context_lines(data, path), "",
              "Median CPU time per element. `core` is what the library runs (ElementEvaluator, "
-             "src/energies/core/element_energy.hpp); `hand` the hand-derived reference of bench/hand_derived.hpp, "
-             "equal to the core to 1e-10 relative (tests/energies/core/hand_derived.cpp); the other strategies are "
-             "those of bench/strategies.hpp, checked equal to the core by the same test. Command: "
-             "`OMP_NUM_THREADS=1 build/bench/bench_elements --benchmark_repetitions=N "
+             "src/energies/core/element_energy.hpp: ψ differentiated by the second-order scalar in the primitive "
+             "variables of core/primitives.hpp — θ for the hinge, C = FᵀF for the triangle — whose own derivatives "
+             "are closed forms); `hand` the hand-derived reference of bench/hand_derived.hpp, equal to the core to "
+             "1e-10 relative (tests/energies/core/hand_derived.cpp) — for GH+03 the hand-written chain rule on the "
+             "same closed-form θ derivatives, for StVK an independent derivation (P = FS and its derivative); the "
+             "other strategies are those of bench/strategies.hpp, checked equal to the core by the same test. "
+             "Command: `OMP_NUM_THREADS=1 build/bench/bench_elements --benchmark_repetitions=N "
              "--benchmark_report_aggregates_only=true` (scripts/bench).", "",
              "| quantity | GH+03 hinge | stvk triangle |", "|---|---|---|"]
     rows = [("value", "value"), ("gradient (Jet)", "gradient"), ("Hessian, hand-derived", "hessian/hand"),
-            ("Hessian, core (second-order scalar, reduced variables, structured pull-back)", "hessian/core"),
-            ("Hessian, nested Jets over the reduced variables, dense pull-back (the former core)",
+            ("Hessian, core (closed-form primitive θ / C, second-order scalar for ψ, structured pull-back)",
+             "hessian/core"),
+            ("Hessian, second-order scalar through the primitive too, edge vectors / F (the core of 2026-12-14)",
+             "hessian/second_order_base"),
+            ("Hessian, nested Jets over edge vectors / F, dense pull-back (the core before that)",
              "hessian/nested_jet_reduced"),
             ("Hessian, nested Jets over all DOFs", "hessian/nested_jet_full"),
             ("one Hessian-vector product (Jet<Jet<double,W>,1>)", "hessian_vector/nested_jet_1"),
             ("Hessian + PSD projection, core", "hessian_psd/core"),
-            ("PSD projection alone, reduced Hessian (9×9 / 6×6), Cholesky test first (core)", "psd/reduced"),
-            ("PSD projection alone, reduced, eigen-solver only", "psd/reduced_eigen_only"),
+            ("PSD projection alone, Hessian in edge vectors / F (9×9 / 6×6), Cholesky test first", "psd/reduced"),
+            ("PSD projection alone, in edge vectors / F, eigen-solver only", "psd/reduced_eigen_only"),
             ("PSD projection alone, full Hessian (12×12 / 9×9)", "psd/full")]
     t = {}
     for label, key in rows:
@@ -89,7 +95,9 @@ def element_section(data, path, title):
 
     lines.append("| core Hessian / hand-derived Hessian | " + " | ".join(
         ratio((mo, "hessian/core"), (mo, "hessian/hand")) for mo in ("GH+03", "stvk")) + " | ≤ 1.5 |")
-    lines.append("| former core (nested Jets) / hand-derived | " + " | ".join(
+    lines.append("| the core of 2026-12-14 (AD through the primitive) / hand-derived | " + " | ".join(
+        ratio((mo, "hessian/second_order_base"), (mo, "hessian/hand")) for mo in ("GH+03", "stvk")) + " | — |")
+    lines.append("| nested Jets over edge vectors / F / hand-derived | " + " | ".join(
         ratio((mo, "hessian/nested_jet_reduced"), (mo, "hessian/hand")) for mo in ("GH+03", "stvk")) + " | — |")
     psd = []
     for mo in ("GH+03", "stvk"):
@@ -99,8 +107,9 @@ def element_section(data, path, title):
     lines += ["", "All strategies share one translation unit in bench_elements, where GCC inlines Jet code less "
               "than in a model's own TU (TOOLCHAIN.md), so the nested-Jet numbers here are higher than they would "
               "be alone. The fixtures are randomly deformed elements with both tension and compression, so their "
-              "∇²ψ are indefinite and the Cholesky test never spares the eigen-solve there (it does for elements "
-              "whose ∇²ψ is positive definite)."]
+              "Hessians in edge vectors / F are indefinite and the Cholesky test never spares the eigen-solve of "
+              "the `psd/` rows (which is what the core paid before the primitives; it now projects ψ″ (1 × 1) or "
+              "the 3 × 3 ∇²ψ(C) and a 2 × 2 stress, core/primitives.hpp)."]
     return lines
 
 
@@ -116,8 +125,8 @@ def models_section(data, path, title):
                    "Hessian pattern (TermBase::add_hessian) — what assembly pays per element on one thread. A "
                    "model with several element kinds (the one-ring and Loop-patch buckets) is timed per element of "
                    "its term. BWH+06 and KP-linear are quadratic terms (core/quadratic_term.hpp: value, gradient "
-                   "and Hessian from a constant matrix assembled once, whose PSD projection re-evaluates the "
-                   "element Hessians); BMF03 is a force model, timed for its force and force Jacobian. Command: "
+                   "and Hessian from constant matrices assembled once: Q and Q⁺, the sum of the projected element "
+                   "Hessians); BMF03 is a force model, timed for its force and force Jacobian. Command: "
                    "`build/bench/bench_models --benchmark_repetitions=N --benchmark_report_aggregates_only=true` "
                    "(scripts/bench; the program runs one thread whatever OMP_NUM_THREADS says).",
                    ["model", "stencil", "stencil vertices", "elements", "rest", "value", "gradient", "Hessian",

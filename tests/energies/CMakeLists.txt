@@ -4,6 +4,7 @@ bendlab_add_test_binary(test_energies
   core/objective.cpp
   core/hand_derived.cpp
   core/second_order.cpp
+  core/primitives.cpp
   membrane/stvk_triangle.cpp
   membrane/neo_hookean_triangle.cpp
   bending/discrete_shells.cpp

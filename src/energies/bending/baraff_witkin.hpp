@@ -12,19 +12,20 @@
 /// cylinder of radius R in every direction (../shared/MODELS.md §0.4, checked by the calibration test), so the
 /// density is (√3/4)k/R² = D/(2R²). (On right-triangle meshes bent about a grid axis the same sum is 1/R², so
 /// k = D would calibrate there; the catalogue keeps the equilateral constant, as for GH+03.)
-/// Stencil: hinge (x0, x1, x2, x3), edge x0–x1, apexes x2, x3 (mesh/topology.hpp); 9 edge-vector variables.
+/// Stencil: hinge (x0, x1, x2, x3), edge x0–x1, apexes x2, x3 (mesh/topology.hpp); one variable, θ
+/// (core/primitives.hpp, HingeAngle).
 /// Weaknesses: inconsistent on irregular meshes (no area or length weight); effective ν as GH+03 on (E)
 /// (−1/3); θ undefined for a degenerate current triangle; θ − θ̄ wraps at ±π (kink at a full fold).
 
 #include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
 #include <bendlab/energies/core/residual_evaluator.hpp>
-#include <bendlab/energies/core/variables.hpp>
+#include <bendlab/energies/core/primitives.hpp>
 
 namespace bendlab {
 
 struct BaraffWitkinBending {
-  using Variables = EdgeVectorsFromFirst<4>;
+  using Variables = HingeAngle;
 
   struct Params {
     double k;  ///< J; 2D/√3 calibrates the equilateral lattice
@@ -38,18 +39,16 @@ struct BaraffWitkinBending {
   static Rest make_rest(const Eigen::Matrix<double, 12, 1>& x, const Params&);
 
   /// Sum of squares (core/residual_evaluator.hpp): E_e = ½ r², one residual r = √k·(θ − θ̄) (√J), θ − θ̄
-  /// wrapped into (−π, π] (so r jumps by 2π√k where a fold crosses ±π; r² does not). y = (e, a, b) =
-  /// (x1 − x0, x2 − x0, x3 − x0).
+  /// wrapped into (−π, π] (so r jumps by 2π√k where a fold crosses ±π; r² does not). y = (θ).
   static constexpr int kNumResiduals = 1;
 
   template <class T>
-  static void residuals(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p, T* r) {
-    const T theta = hinge_angle<T>(y.template segment<3>(0), y.template segment<3>(3), y.template segment<3>(6));
-    r[0] = std::sqrt(p.k) * wrap_angle(theta - rest.rest_angle);
+  static void residuals(const Eigen::Matrix<T, 1, 1>& y, const Rest& rest, const Params& p, T* r) {
+    r[0] = std::sqrt(p.k) * wrap_angle(y[0] - rest.rest_angle);
   }
 
   template <class T>
-  static T energy(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p) {
+  static T energy(const Eigen::Matrix<T, 1, 1>& y, const Rest& rest, const Params& p) {
     T r[kNumResiduals];
     residuals<T>(y, rest, p, r);
     return half_squared_norm<kNumResiduals>(r);

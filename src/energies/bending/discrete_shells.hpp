@@ -9,8 +9,8 @@
 /// Calibration: k_B = D/6 (D = E h³/(12(1−ν²)) in N·m). On an equilateral lattice the energy per unit area is
 /// k_B(3κ1² + 3κ2² − 2κ1κ2) (../shared/MODELS.md §2), i.e. D/(2R²) on a cylinder of radius R in every direction;
 /// on other triangulations the constant differs — measured per pattern in docs/models.md.
-/// Stencil: hinge (x0, x1, x2, x3), edge x0–x1, apexes x2, x3 (mesh/topology.hpp). Differentiated through the
-/// 9 edge vectors (x1, x2, x3) − x0.
+/// Stencil: hinge (x0, x1, x2, x3), edge x0–x1, apexes x2, x3 (mesh/topology.hpp). A function of θ alone: the
+/// core differentiates it in θ and takes θ's derivatives in closed form (core/primitives.hpp, HingeAngle).
 /// Weaknesses: effective Poisson ratio −1/3 (wrong Gaussian-curvature response); triangulation dependent
 /// (3× too stiff at 45° on right-triangle meshes; an O(1) bias on irregular meshes that does not vanish under
 /// refinement); θ is undefined for a degenerate current triangle; a hinge folded through ±π wraps (θ − θ̄ is
@@ -19,12 +19,12 @@
 #include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
 #include <bendlab/energies/core/residual_evaluator.hpp>
-#include <bendlab/energies/core/variables.hpp>
+#include <bendlab/energies/core/primitives.hpp>
 
 namespace bendlab {
 
 struct DiscreteShells {
-  using Variables = EdgeVectorsFromFirst<4>;
+  using Variables = HingeAngle;
 
   struct Params {
     double k_bend;  ///< k_B in J; D/6 calibrates the equilateral lattice
@@ -39,18 +39,16 @@ struct DiscreteShells {
   static Rest make_rest(const Eigen::Matrix<double, 12, 1>& x, const Params&);
 
   /// Sum of squares (core/residual_evaluator.hpp): E_e = ½ r², one residual r = √(2 k_B w)·(θ − θ̄) (√J),
-  /// w = 3|ē|²/(Ā0 + Ā1), θ − θ̄ wrapped into (−π, π] (r jumps where a fold crosses ±π; r² does not).
-  /// y = (e, a, b) = (x1 − x0, x2 − x0, x3 − x0).
+  /// w = 3|ē|²/(Ā0 + Ā1), θ − θ̄ wrapped into (−π, π] (r jumps where a fold crosses ±π; r² does not). y = (θ).
   static constexpr int kNumResiduals = 1;
 
   template <class T>
-  static void residuals(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p, T* r) {
-    const T theta = hinge_angle<T>(y.template segment<3>(0), y.template segment<3>(3), y.template segment<3>(6));
-    r[0] = std::sqrt(2.0 * p.k_bend * rest.weight) * wrap_angle(theta - rest.rest_angle);
+  static void residuals(const Eigen::Matrix<T, 1, 1>& y, const Rest& rest, const Params& p, T* r) {
+    r[0] = std::sqrt(2.0 * p.k_bend * rest.weight) * wrap_angle(y[0] - rest.rest_angle);
   }
 
   template <class T>
-  static T energy(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p) {
+  static T energy(const Eigen::Matrix<T, 1, 1>& y, const Rest& rest, const Params& p) {
     T r[kNumResiduals];
     residuals<T>(y, rest, p, r);
     return half_squared_norm<kNumResiduals>(r);

@@ -15,7 +15,7 @@
 /// finite; κ_c ≈ κ(1 − κ²/(3κ_max²)) below the cap. Units: d in m, κ in 1/m, k_v in J (= N·m), E in J.
 /// Calibration: on the equilateral lattice (h = √3ℓ/2) θ ≈ 2dκ gives Σ ½kv Āe κ² = kv√3/(36c²)·θ² per hinge, so
 /// kv = 12c²D matches the GH+03/BW98 lattice weight D/√3 (../shared/MODELS.md §0.4).
-/// Stencil: hinge (x0, x1, x2, x3) (mesh/topology.hpp); 9 edge-vector variables.
+/// Stencil: hinge (x0, x1, x2, x3) (mesh/topology.hpp); one variable, θ (core/primitives.hpp, HingeAngle).
 /// Weaknesses: the paper's c and cap are not verified (c = 1/3 and κ_max = 1/thickness are this library's
 /// choices); tan(θ/2) is infinite at a full fold θ = ±π, where the energy is undefined (NaN derivative exactly
 /// there) and the capped κ jumps from +κ_max to −κ_max, so the energy is discontinuous across the fold; on other
@@ -23,12 +23,12 @@
 
 #include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
-#include <bendlab/energies/core/variables.hpp>
+#include <bendlab/energies/core/primitives.hpp>
 
 namespace bendlab {
 
 struct VolinoBending {
-  using Variables = EdgeVectorsFromFirst<4>;
+  using Variables = HingeAngle;
 
   struct Params {
     double distance_factor = 1.0 / 3.0;  ///< c: d = c·min(h̄0, h̄1), dimensionless (1/3: the centroids' distance)
@@ -57,11 +57,10 @@ struct VolinoBending {
     return p.max_curvature * tanh(tan(0.5 * theta) * (inverse_distance / p.max_curvature));
   }
 
-  /// y = (e, a, b) = (x1 − x0, x2 − x0, x3 − x0).
+  /// y = (θ).
   template <class T>
-  static T energy(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p) {
-    const T theta = hinge_angle<T>(y.template segment<3>(0), y.template segment<3>(3), y.template segment<3>(6));
-    return (0.5 * p.k_v * rest.area) * square(capped_curvature(theta, rest.inverse_distance, p) - rest.rest_curvature);
+  static T energy(const Eigen::Matrix<T, 1, 1>& y, const Rest& rest, const Params& p) {
+    return (0.5 * p.k_v * rest.area) * square(capped_curvature(y[0], rest.inverse_distance, p) - rest.rest_curvature);
   }
 };
 

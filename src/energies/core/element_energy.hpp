@@ -4,7 +4,9 @@
 ///
 /// An element energy `E` is a type with
 ///   - `using Variables = ...;`  one of variables.hpp (AllPositions<N>, EdgeVectorsFromFirst<N>,
-///                                DeformationGradient): the stencil size N and the reduced variables y = J q;
+///                                DeformationGradient: linear, y = J q) or of primitives.hpp (HingeAngle,
+///                                RightCauchyGreen: nonlinear, with closed-form derivatives): the stencil size N
+///                                and the reduced variables y;
 ///   - `struct Params` (per-term constants, SI units) and `struct Rest` (per-element constants from the rest state);
 ///   - `static Rest make_rest(const Eigen::Matrix<double, 3N, 1>& rest_stencil, const Params&)`, which throws
 ///     bendlab::Error for an unusable rest element (the Term adds the element index to the message);
@@ -55,18 +57,28 @@ struct ElementTraits {
 template <int K>
 void project_to_psd(Eigen::Matrix<double, K, K>& h) {
   if (Eigen::LLT<Eigen::Matrix<double, K, K>>(h).info() == Eigen::Success) return;
+  if (h.isZero(0.0)) return;  // the Hessian of a linear energy (gravity): PSD, and the factorization fails on it
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, K, K>> eig(h);
   if (eig.eigenvalues().minCoeff() >= 0.0) return;
   const auto clamped = eig.eigenvalues().cwiseMax(0.0);
   h = eig.eigenvectors() * clamped.asDiagonal() * eig.eigenvectors().transpose();
 }
 
+/// A Variables type that is a nonlinear primitive over linear base variables (primitives.hpp).
+template <class V>
+concept PrimitiveVariables = requires { typename V::Base; };
+
 /// Value, gradient and (optionally) Hessian of one element, from the stencil DOFs q (3N, metres).
+///
+/// Linear Variables (variables.hpp): ψ is differentiated in y = J q and pulled back by J. Primitive Variables
+/// (primitives.hpp): q → z = J q (linear) → y = Y(z) (closed-form derivatives) → ψ(y) (AD): ψ is differentiated
+/// in y, the primitive's chain rule gives the derivatives in z, and J pulls them back to q.
 template <ElementEnergy E>
 struct ElementEvaluator {
   using Tr = ElementTraits<E>;
   using Rest = typename E::Rest;
   using Params = typename E::Params;
+  using V = typename E::Variables;
 
   /// Energy (J) at q.
   static double value(const typename Tr::DofVector& q, const Rest& rest, const Params& params) {
@@ -76,68 +88,100 @@ struct ElementEvaluator {
   /// Energy (J) at q and its gradient (J/m) with respect to q; forward-mode Jets over the reduced variables.
   static double gradient(const typename Tr::DofVector& q, const Rest& rest, const Params& params,
                          typename Tr::DofVector& g) {
-    using Jet = ceres::Jet<double, Tr::kJetWidth>;
-    const typename Tr::VariableVector y = reduce(q, rest);
-    Eigen::Matrix<Jet, Tr::kNumVariables, 1> yj;
-    for (int i = 0; i < Tr::kNumVariables; ++i) yj[i] = Jet(y[i], i);
-    const Jet r = E::template energy<Jet>(yj, rest, params);
-    const typename Tr::VariableVector gy = r.v.template head<Tr::kNumVariables>();
-    g = pull_back(gy, rest);
-    return r.a;
+    typename Tr::VariableVector gy;
+    if constexpr (PrimitiveVariables<V>) {
+      using Base = typename V::Base;
+      const auto lin = V::linearize(reduce_linear<Base>(q, rest), rest, false);
+      const double energy = psi_gradient(lin.y, rest, params, gy);
+      g = pull_back_gradient_linear<Base>(rest, V::gradient_in_base(lin, gy));
+      return energy;
+    } else {
+      const double energy = psi_gradient(reduce(q, rest), rest, params, gy);
+      g = pull_back_gradient_linear<V>(rest, gy);
+      return energy;
+    }
   }
 
   /// Energy, gradient and Hessian (J/m²) at q. With `project_psd`, the Hessian of the energy in its reduced
-  /// variables is projected to PSD before the pull-back, so the returned H is PSD.
+  /// variables is projected to PSD before the pull-back, so the returned H is PSD (for primitive variables,
+  /// the primitive's curvature term is made PSD as its type documents).
   ///
-  /// The energy is evaluated once with the second-order scalar of second_order.hpp over the reduced variables:
-  /// value, gradient and the upper triangle of ∇²ψ together, each mixed derivative computed once, so ∇²ψ is
-  /// exactly symmetric. Measured 3–4× faster than nested Jets (kept in bench/strategies.hpp for comparison;
+  /// ψ is evaluated once with the second-order scalar of second_order.hpp over the reduced variables: value,
+  /// gradient and the upper triangle of ∇²ψ together, each mixed derivative computed once, so ∇²ψ is exactly
+  /// symmetric. Measured 3–4× faster than nested Jets (kept in bench/strategies.hpp for comparison;
   /// docs/performance.md).
   static double hessian(const typename Tr::DofVector& q, const Rest& rest, const Params& params,
                         typename Tr::DofVector& g, typename Tr::DofMatrix& h, bool project_psd = false) {
-    using Scalar = SecondOrder<Tr::kNumVariables>;
-    const typename Tr::VariableVector y = reduce(q, rest);
-    Eigen::Matrix<Scalar, Tr::kNumVariables, 1> ys;
-    for (int i = 0; i < Tr::kNumVariables; ++i) ys[i] = Scalar(y[i], i);
-    const Scalar r = E::template energy<Scalar>(ys, rest, params);
     typename Tr::VariableVector gy;
     typename Tr::VariableMatrix hy;
-    for (int i = 0, k = 0; i < Tr::kNumVariables; ++i) {
-      gy[i] = r.g[i];
-      for (int j = i; j < Tr::kNumVariables; ++j, ++k) hy(i, j) = hy(j, i) = r.h[k];
-    }
-    if (project_psd) project_to_psd<Tr::kNumVariables>(hy);
-    g = pull_back(gy, rest);
-    if constexpr (E::Variables::kIsIdentity) {
-      h = hy;
-    } else if constexpr (requires { E::Variables::pull_back_hessian(rest, hy, h); }) {
-      E::Variables::pull_back_hessian(rest, hy, h);
+    if constexpr (PrimitiveVariables<V>) {
+      using Base = typename V::Base;
+      const auto lin = V::linearize(reduce_linear<Base>(q, rest), rest, true);
+      const double energy = psi_hessian(lin.y, rest, params, gy, hy);
+      if (project_psd) project_to_psd<Tr::kNumVariables>(hy);
+      g = pull_back_gradient_linear<Base>(rest, V::gradient_in_base(lin, gy));
+      pull_back_hessian_linear<Base>(rest, V::hessian_in_base(lin, gy, hy, project_psd), h);
+      return energy;
     } else {
-      const typename Tr::Jacobian j = E::Variables::jacobian(rest);
-      h.noalias() = j.transpose() * hy * j;
-      h = 0.5 * (h + h.transpose()).eval();  // the triple product is symmetric only up to round-off
+      const double energy = psi_hessian(reduce(q, rest), rest, params, gy, hy);
+      if (project_psd) project_to_psd<Tr::kNumVariables>(hy);
+      g = pull_back_gradient_linear<V>(rest, gy);
+      pull_back_hessian_linear<V>(rest, hy, h);
+      return energy;
     }
-    return r.a;
   }
 
-  /// The reduced variables y = J q.
+  /// The reduced variables y at q.
   static typename Tr::VariableVector reduce(const typename Tr::DofVector& q, const Rest& rest) {
-    if constexpr (E::Variables::kIsIdentity) {
-      return q;
+    if constexpr (PrimitiveVariables<V>) {
+      return V::template from_base<double>(reduce_linear<typename V::Base>(q, rest), rest);
     } else {
-      return E::Variables::jacobian(rest) * q;
+      return reduce_linear<V>(q, rest);
     }
   }
 
  private:
-  static typename Tr::DofVector pull_back(const typename Tr::VariableVector& gy, const Rest& rest) {
-    if constexpr (E::Variables::kIsIdentity) {
-      return gy;
-    } else if constexpr (requires { E::Variables::pull_back_gradient(rest, gy); }) {
-      return E::Variables::pull_back_gradient(rest, gy);
-    } else {
-      return E::Variables::jacobian(rest).transpose() * gy;
+  /// ψ(y) and ∇ψ by Jets.
+  static double psi_gradient(const typename Tr::VariableVector& y, const Rest& rest, const Params& params,
+                             typename Tr::VariableVector& gy) {
+    using Jet = ceres::Jet<double, Tr::kJetWidth>;
+    Eigen::Matrix<Jet, Tr::kNumVariables, 1> yj;
+    for (int i = 0; i < Tr::kNumVariables; ++i) yj[i] = Jet(y[i], i);
+    const Jet r = E::template energy<Jet>(yj, rest, params);
+    gy = r.v.template head<Tr::kNumVariables>();
+    return r.a;
+  }
+
+  /// ψ(y), ∇ψ and ∇²ψ (exactly symmetric) by the second-order scalar.
+  static double psi_hessian(const typename Tr::VariableVector& y, const Rest& rest, const Params& params,
+                            typename Tr::VariableVector& gy, typename Tr::VariableMatrix& hy) {
+    using Scalar = SecondOrder<Tr::kNumVariables>;
+    Eigen::Matrix<Scalar, Tr::kNumVariables, 1> ys;
+    for (int i = 0; i < Tr::kNumVariables; ++i) ys[i] = Scalar(y[i], i);
+    const Scalar r = E::template energy<Scalar>(ys, rest, params);
+    for (int i = 0, k = 0; i < Tr::kNumVariables; ++i) {
+      gy[i] = r.g[i];
+      for (int j = i; j < Tr::kNumVariables; ++j, ++k) hy(i, j) = hy(j, i) = r.h[k];
     }
+    return r.a;
+  }
+};
+
+/// The energy E written in the base variables of its primitive: ψ(Y(z)) with z = J q. Differentiating it by
+/// AD is what the primitive's closed forms replace; tests/energies/core/primitives.cpp and bench/ use it as the
+/// reference and the measured alternative.
+template <ElementEnergy E>
+  requires PrimitiveVariables<typename E::Variables>
+struct InBaseVariables {
+  using Variables = typename E::Variables::Base;
+  using Params = typename E::Params;
+  using Rest = typename E::Rest;
+  static Rest make_rest(const Eigen::Matrix<double, 3 * Variables::kNumVertices, 1>& q, const Params& params) {
+    return E::make_rest(q, params);
+  }
+  template <class T>
+  static T energy(const Eigen::Matrix<T, Variables::kNumVariables, 1>& z, const Rest& rest, const Params& params) {
+    return E::template energy<T>(E::Variables::template from_base<T>(z, rest), rest, params);
   }
 };
 

@@ -12,10 +12,8 @@
 ///
 /// Precondition, not checked per call: `E::energy` is a polynomial of degree ≤ 2 in the DOFs (e.g. BWH+06,
 /// bending/quadratic_bending.hpp). For any other energy this is only its quadratic model about x̄.
-/// PSD projection (`HessianOptions::project_psd`): the per-element projection needs the element blocks, which are
-/// not stored; the generic term re-evaluates them at the rest state (the Hessian is constant, so these are Q's
-/// blocks) and projects them. That path costs Jet evaluations per call; use it only for energies whose element
-/// Hessians can be indefinite (BWH+06's are PSD by construction).
+/// PSD projection (`HessianOptions::project_psd`): the element Hessians are constant, so their projections are
+/// too; Q⁺, assembled from the projected element blocks, is computed once with Q and added in place like Q.
 
 #include <string>
 #include <vector>
@@ -58,6 +56,8 @@ class QuadraticTerm final : public TermBase {
   const Inner& term() const { return term_; }
   /// Q, the Hessian (J/m²) assembled at construction, 3·#V by 3·#V.
   const Eigen::SparseMatrix<double>& hessian_matrix() const { return q_; }
+  /// Q⁺, assembled from the PSD projections of the element Hessians (J/m²); Q's sparsity pattern.
+  const Eigen::SparseMatrix<double>& projected_hessian_matrix() const { return q_projected_; }
 
   Eigen::VectorXd element_values(const Eigen::VectorXd& x) const override { return term_.element_values(x); }
 
@@ -78,13 +78,8 @@ class QuadraticTerm final : public TermBase {
     BENDLAB_REQUIRE(!slots_.empty() || q_.nonZeros() == 0, "term `", name(),
                     "` was not bound to a Hessian pattern (Objective::hessian does this)");
     const double energy = add_gradient(x, g);
-    if (options.project_psd) {
-      Eigen::VectorXd unused = Eigen::VectorXd::Zero(g.size());
-      term_.add_hessian(rest_, unused, h, options);  // projected element blocks of Q
-      return energy;
-    }
     double* hv = h.valuePtr();
-    const double* qv = q_.valuePtr();
+    const double* qv = (options.project_psd ? q_projected_ : q_).valuePtr();
     for (std::size_t k = 0; k < slots_.size(); ++k) hv[slots_[k]] += qv[k];
     return energy;
   }
@@ -95,35 +90,48 @@ class QuadraticTerm final : public TermBase {
   }
 
  private:
-  // c, b and Q from every element's energy, gradient and Hessian at the rest state.
+  // c, b, Q and Q⁺ from every element's energy, gradient, Hessian and projected Hessian at the rest state.
   void assemble() {
     using Tr = ElementTraits<E>;
     const int n = term_.num_elements();
-    std::vector<Eigen::Triplet<double>> triplets;
+    std::vector<Eigen::Triplet<double>> triplets, projected_triplets;
     triplets.reserve(static_cast<std::size_t>(n) * Tr::kNumDofs * Tr::kNumDofs);
+    projected_triplets.reserve(triplets.capacity());
     rest_gradient_.setZero(rest_.size());
-    // Element Hessians in parallel (the nested-Jet evaluations are the cost), summed in element order.
+    // Element Hessians in parallel (the AD evaluations are the cost), summed in element order.
     std::vector<double> values(static_cast<std::size_t>(n));
     std::vector<typename Tr::DofVector> gradients(static_cast<std::size_t>(n));
-    std::vector<typename Tr::DofMatrix> hessians(static_cast<std::size_t>(n));
+    std::vector<typename Tr::DofMatrix> hessians(static_cast<std::size_t>(n)), projected(static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static)
-    for (int e = 0; e < n; ++e)
-      values[e] = ElementEvaluator<E>::hessian(term_.gather(rest_, e), term_.rests()[e], term_.params(),
-                                               gradients[e], hessians[e], false);
+    for (int e = 0; e < n; ++e) {
+      const typename Tr::DofVector q = term_.gather(rest_, e);
+      typename Tr::DofVector unused;
+      values[e] = ElementEvaluator<E>::hessian(q, term_.rests()[e], term_.params(), gradients[e], hessians[e], false);
+      ElementEvaluator<E>::hessian(q, term_.rests()[e], term_.params(), unused, projected[e], true);
+    }
     for (int e = 0; e < n; ++e) {
       const typename Tr::DofVector& g = gradients[e];
       const typename Tr::DofMatrix& h = hessians[e];
+      const typename Tr::DofMatrix& hp = projected[e];
       rest_energy_ += values[e];
       const Stencil& s = term_.stencils()[e];
       for (int a = 0; a < kN; ++a) {
         rest_gradient_.template segment<3>(3 * s[a]) += g.template segment<3>(3 * a);
         for (int b = 0; b < kN; ++b)
           for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) triplets.emplace_back(3 * s[a] + r, 3 * s[b] + c, h(3 * a + r, 3 * b + c));
+            for (int c = 0; c < 3; ++c) {
+              triplets.emplace_back(3 * s[a] + r, 3 * s[b] + c, h(3 * a + r, 3 * b + c));
+              projected_triplets.emplace_back(3 * s[a] + r, 3 * s[b] + c, hp(3 * a + r, 3 * b + c));
+            }
       }
     }
     q_.resize(rest_.size(), rest_.size());
     q_.setFromTriplets(triplets.begin(), triplets.end());
+    // The same triplet positions give the same compressed pattern (setFromTriplets keeps explicit zeros), so Q⁺
+    // shares Q's slots in the bound Hessian pattern.
+    q_projected_.resize(rest_.size(), rest_.size());
+    q_projected_.setFromTriplets(projected_triplets.begin(), projected_triplets.end());
+    BENDLAB_REQUIRE(q_projected_.nonZeros() == q_.nonZeros(), "QuadraticTerm: Q and Q+ patterns differ");
   }
 
   // Where each stored entry of m lives in the value array of `pattern` (hessian_pattern.hpp).
@@ -151,7 +159,8 @@ class QuadraticTerm final : public TermBase {
   Eigen::VectorXd rest_;           // x̄, 3·#V
   double rest_energy_ = 0.0;       // c, J
   Eigen::VectorXd rest_gradient_;  // b, J/m
-  Eigen::SparseMatrix<double> q_;  // Q, J/m²
+  Eigen::SparseMatrix<double> q_;            // Q, J/m²
+  Eigen::SparseMatrix<double> q_projected_;  // Q⁺, J/m²
   std::vector<int> slots_;          // where each stored entry of Q lives in the bound pattern's values
 };
 

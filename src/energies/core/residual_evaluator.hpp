@@ -13,8 +13,8 @@
 /// is_sum_of_squares is false, a signed sum of the same squares), so that value and residuals cannot disagree.
 ///
 /// `ResidualEvaluator<E>` gives r_e and the Jacobian ∂r_e/∂q with respect to the element's stencil DOFs q (3N,
-/// metres), by forward-mode Jets over the reduced variables and the constant pull-back ∂y/∂q (variables.hpp),
-/// as ElementEvaluator does for gradients. Least-squares solvers (Gauss–Newton, Levenberg–Marquardt:
+/// metres), by forward-mode Jets over the reduced variables and the chain rule through ∂y/∂q (variables.hpp,
+/// primitives.hpp), as ElementEvaluator does for gradients. Least-squares solvers (Gauss–Newton, Levenberg–Marquardt:
 /// solvers/ceres_lm_backend.hpp) use them; Term exposes them through TermBase::num_residuals and
 /// TermBase::element_residuals.
 
@@ -61,10 +61,30 @@ struct ResidualEvaluator {
   /// null, ∂r/∂q (R × 3N, row-major, √J/m). Non-finite inputs give non-finite outputs; nothing throws.
   static void evaluate(const typename Tr::DofVector& q, const typename E::Rest& rest,
                        const typename E::Params& params, double* r, double* jacobian) {
-    const typename Tr::VariableVector y = ElementEvaluator<E>::reduce(q, rest);
+    using V = typename E::Variables;
     if (jacobian == nullptr) {
-      E::template residuals<double>(y, rest, params, r);
+      E::template residuals<double>(ElementEvaluator<E>::reduce(q, rest), rest, params, r);
       return;
+    }
+    // y and ∂y/∂q: the constant J of linear variables, or the primitive's ∂y/∂z times J of its base.
+    typename Tr::VariableVector y;
+    Eigen::Matrix<double, Tr::kNumVariables, Tr::kNumDofs> dy_dq;
+    if constexpr (PrimitiveVariables<V>) {
+      using Base = typename V::Base;
+      const auto lin = V::linearize(reduce_linear<Base>(q, rest), rest, false);
+      y = lin.y;
+      if constexpr (Base::kIsIdentity) {
+        dy_dq = V::jacobian_in_base(lin);
+      } else {
+        dy_dq.noalias() = V::jacobian_in_base(lin) * Base::jacobian(rest);
+      }
+    } else {
+      y = reduce_linear<V>(q, rest);
+      if constexpr (V::kIsIdentity) {
+        dy_dq.setIdentity();
+      } else {
+        dy_dq = V::jacobian(rest);
+      }
     }
     using Jet = ceres::Jet<double, Tr::kJetWidth>;
     Eigen::Matrix<Jet, Tr::kNumVariables, 1> yj;
@@ -77,11 +97,7 @@ struct ResidualEvaluator {
       jy.row(i) = rj[i].v.template head<Tr::kNumVariables>().transpose();
     }
     Eigen::Map<ResidualJacobian> j(jacobian);
-    if constexpr (E::Variables::kIsIdentity) {
-      j = jy;
-    } else {
-      j.noalias() = jy * E::Variables::jacobian(rest);
-    }
+    j.noalias() = jy * dy_dq;
   }
 };
 

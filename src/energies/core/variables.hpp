@@ -5,10 +5,15 @@
 /// small space and forms g = Jᵀ∇ψ, H = Jᵀ∇²ψ J; PSD projection then acts on ∇²ψ, and Jᵀ P J is PSD by
 /// construction. An energy names one of these types as its `Variables`.
 ///
-/// A Variables type may also provide `pull_back_gradient(rest, gy)` and `pull_back_hessian(rest, hy, h)`, which
-/// form Jᵀ gy and Jᵀ Hy J from the structure of J instead of dense products (J is mostly zeros and ±1); the
+/// A Variables type may also provide `reduce(rest, q)`, `pull_back_gradient(rest, gy)` and
+/// `pull_back_hessian(rest, hy, h)`, which form J q, Jᵀ gy and Jᵀ Hy J from the structure of J instead of dense
+/// products (J is mostly zeros and ±1); the
 /// core uses them when present and the dense products otherwise. For a symmetric Hy they must return an exactly
-/// symmetric H, as assembled Hessians must be.
+/// symmetric H, as assembled Hessians must be. reduce_linear / pull_back_gradient_linear / pull_back_hessian_linear
+/// below choose between the two.
+///
+/// Nonlinear reduced variables (a dihedral angle, the Cauchy–Green tensor) are built on top of these:
+/// primitives.hpp.
 
 #include <Eigen/Core>
 
@@ -45,6 +50,14 @@ struct EdgeVectorsFromFirst {
         j(3 * (i - 1) + c, c) = -1.0;
       }
     return j;
+  }
+
+  /// y = J q without forming J: the differences x_i − x0.
+  template <class Rest>
+  static Eigen::Matrix<double, kNumVariables, 1> reduce(const Rest&, const Eigen::Matrix<double, 3 * N, 1>& q) {
+    Eigen::Matrix<double, kNumVariables, 1> y;
+    for (int i = 1; i < N; ++i) y.template segment<3>(3 * (i - 1)) = q.template segment<3>(3 * i) - q.template head<3>();
+    return y;
   }
 
   /// Jᵀ gy: vertex i ≥ 1 takes block i − 1 of gy, vertex 0 minus their sum.
@@ -98,6 +111,16 @@ struct DeformationGradient {
     return j;
   }
 
+  /// y = J q without forming J: F's columns f_k = B(0, k)(x1 − x0) + B(1, k)(x2 − x0).
+  template <class Rest>
+  static Eigen::Matrix<double, 6, 1> reduce(const Rest& rest, const Eigen::Matrix<double, 9, 1>& q) {
+    const Eigen::Matrix2d& b = rest.dm_inverse;
+    const Eigen::Vector3d u = q.segment<3>(3) - q.head<3>(), v = q.segment<3>(6) - q.head<3>();
+    Eigen::Matrix<double, 6, 1> y;
+    y << b(0, 0) * u + b(1, 0) * v, b(0, 1) * u + b(1, 1) * v;
+    return y;
+  }
+
   /// J = D ⊗ I₃ with D = (−(B₀ + B₁); B₀; B₁), B_m the rows of Dm⁻¹: vertex i's gradient is Σ_k D(i, k) ∂ψ/∂F_k.
   template <class Rest>
   static Eigen::Matrix<double, 9, 1> pull_back_gradient(const Rest& rest, const Eigen::Matrix<double, 6, 1>& gy) {
@@ -137,5 +160,46 @@ struct DeformationGradient {
     return d;
   }
 };
+
+/// y = J q for a linear Variables type L (any of the above): its structured `reduce` when it has one.
+template <class L, class Rest>
+Eigen::Matrix<double, L::kNumVariables, 1> reduce_linear(const Eigen::Matrix<double, 3 * L::kNumVertices, 1>& q,
+                                                         const Rest& rest) {
+  if constexpr (L::kIsIdentity) {
+    return q;
+  } else if constexpr (requires { L::reduce(rest, q); }) {
+    return L::reduce(rest, q);
+  } else {
+    return L::jacobian(rest) * q;
+  }
+}
+
+/// Jᵀ gy for a linear Variables type L: its structured pull-back when it has one, the dense product otherwise.
+template <class L, class Rest>
+Eigen::Matrix<double, 3 * L::kNumVertices, 1> pull_back_gradient_linear(
+    const Rest& rest, const Eigen::Matrix<double, L::kNumVariables, 1>& gy) {
+  if constexpr (L::kIsIdentity) {
+    return gy;
+  } else if constexpr (requires { L::pull_back_gradient(rest, gy); }) {
+    return L::pull_back_gradient(rest, gy);
+  } else {
+    return L::jacobian(rest).transpose() * gy;
+  }
+}
+
+/// H = Jᵀ Hy J for a linear Variables type L, exactly symmetric for a symmetric Hy.
+template <class L, class Rest>
+void pull_back_hessian_linear(const Rest& rest, const Eigen::Matrix<double, L::kNumVariables, L::kNumVariables>& hy,
+                              Eigen::Matrix<double, 3 * L::kNumVertices, 3 * L::kNumVertices>& h) {
+  if constexpr (L::kIsIdentity) {
+    h = hy;
+  } else if constexpr (requires { L::pull_back_hessian(rest, hy, h); }) {
+    L::pull_back_hessian(rest, hy, h);
+  } else {
+    const auto j = L::jacobian(rest);
+    h.noalias() = j.transpose() * hy * j;
+    h = 0.5 * (h + h.transpose()).eval();  // the triple product is symmetric only up to round-off
+  }
+}
 
 }  // namespace bendlab

@@ -6,7 +6,8 @@
 ///     G = \tfrac12(F^\top F - I_2),\qquad F = [x_1 - x_0,\ x_2 - x_0]\,D_m^{-1} \f]
 /// with the plane-stress constants λ = Eν/(1−ν²), μ = E/(2(1+ν)) (Pa), thickness h (m), rest area Ā (m²),
 /// D_m the rest edge vectors in a 2-D frame of the rest triangle. W in J.
-/// Stencil: one triangle (x0, x1, x2), DOF order (x0, y0, z0, x1, …). Differentiated through F (6 variables).
+/// Stencil: one triangle (x0, x1, x2), DOF order (x0, y0, z0, x1, …). A function of C = FᵀF: differentiated in
+/// its three entries, with C's derivatives in closed form (core/primitives.hpp, RightCauchyGreen).
 /// Sign convention: the force on the vertices is −∇W.
 /// Weaknesses: not a barrier — the energy stays bounded as a triangle collapses or inverts, and StVK softens
 /// under strong compression (G → −½I costs less than moderate compression).
@@ -15,13 +16,13 @@
 #include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/core/model.hpp>
 #include <bendlab/energies/core/residual_evaluator.hpp>
-#include <bendlab/energies/core/variables.hpp>
+#include <bendlab/energies/core/primitives.hpp>
 #include <bendlab/energies/membrane/triangle_rest.hpp>
 
 namespace bendlab {
 
 struct StVKTriangle {
-  using Variables = DeformationGradient;
+  using Variables = RightCauchyGreen;
 
   using Params = PlaneStressParams;
 
@@ -34,24 +35,23 @@ struct StVKTriangle {
   static constexpr int kNumResiduals = 4;
   static bool is_sum_of_squares(const Params& p) { return p.lambda >= 0.0; }
 
+  /// c = (C11, C22, C12).
   template <class T>
-  static void residuals(const Eigen::Matrix<T, 6, 1>& f, const Rest& rest, const Params& p, T* r) {
-    const Vec3<T> f1 = f.template head<3>();
-    const Vec3<T> f2 = f.template tail<3>();
+  static void residuals(const Eigen::Matrix<T, 3, 1>& c, const Rest& rest, const Params& p, T* r) {
     const double scale = std::sqrt(p.thickness * rest.area);
     const double shear = scale * std::sqrt(2.0 * p.mu);
-    const T g11 = 0.5 * (dot(f1, f1) - 1.0);
-    const T g22 = 0.5 * (dot(f2, f2) - 1.0);
+    const T g11 = 0.5 * (c[0] - 1.0);
+    const T g22 = 0.5 * (c[1] - 1.0);
     r[0] = shear * g11;                               // √(2μhĀ)·G11
     r[1] = shear * g22;                               // √(2μhĀ)·G22
-    r[2] = (shear / std::sqrt(2.0)) * dot(f1, f2);    // 2√(μhĀ)·G12, G12 = ½ f1·f2
+    r[2] = (shear / std::sqrt(2.0)) * c[2];           // 2√(μhĀ)·G12, G12 = ½ C12
     r[3] = (scale * std::sqrt(std::abs(p.lambda))) * (g11 + g22);  // √(|λ|hĀ)·tr G
   }
 
   template <class T>
-  static T energy(const Eigen::Matrix<T, 6, 1>& f, const Rest& rest, const Params& p) {
+  static T energy(const Eigen::Matrix<T, 3, 1>& c, const Rest& rest, const Params& p) {
     T r[kNumResiduals];
-    residuals<T>(f, rest, p, r);
+    residuals<T>(c, rest, p, r);
     const T mu_part = half_squared_norm<3>(r);       // μhĀ tr(G²)
     const T lambda_part = 0.5 * (r[3] * r[3]);       // |λ|hĀ (tr G)²/2
     return p.lambda >= 0.0 ? mu_part + lambda_part : mu_part - lambda_part;

@@ -48,6 +48,8 @@ void require_equal_to_core(const Eigen::VectorXd& rest_x, const Eigen::VectorXd&
   CHECK(relative_difference(h_alt, h_ref) <= kTolerance);
   bench::nested_jet_reduced<E>(q, rest, params, g_alt, h_alt);
   CHECK(relative_difference(h_alt, h_ref) <= kTolerance);
+  bench::second_order_base<E>(q, rest, params, g_alt, h_alt);
+  CHECK(relative_difference(h_alt, h_ref) <= kTolerance);
   // The core's Hessian is exactly symmetric, as assembled Hessians must be (tests/energies/core/objective.cpp).
   CHECK((h_ref - h_ref.transpose()).cwiseAbs().maxCoeff() == 0.0);
   std::mt19937 rng(7);
