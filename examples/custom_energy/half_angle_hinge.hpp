@@ -5,15 +5,16 @@
 //
 //   E = k_B Σ_e 3|ē|²/(Ā0 + Ā1) · 4 sin²((θ_e − θ̄_e)/2)        [J]
 //
-// What a model needs: which variables it reads (here the 9 edge vectors of a hinge from its first vertex),
-// Params (from the Material), Rest (per-element constants from the rest state), and one templated energy.
+// What a model needs: which variables it reads (here the hinge's dihedral angle θ, a primitive of the core whose
+// derivatives the core knows in closed form, so the energy is differentiated in one variable), Params (from the
+// Material), Rest (per-element constants from the rest state), and one templated energy.
 #include <bendlab/common/geometry.hpp>
 #include <bendlab/energies/bending/hinge_rest.hpp>
 #include <bendlab/energies/core/model.hpp>
-#include <bendlab/energies/core/variables.hpp>
+#include <bendlab/energies/core/primitives.hpp>
 
 struct HalfAngleHinge {
-  using Variables = bendlab::EdgeVectorsFromFirst<4>;
+  using Variables = bendlab::HingeAngle;
 
   struct Params {
     double k_bend;  // J
@@ -31,10 +32,8 @@ struct HalfAngleHinge {
   }
 
   template <class T>
-  static T energy(const Eigen::Matrix<T, 9, 1>& y, const Rest& rest, const Params& p) {
+  static T energy(const Eigen::Matrix<T, 1, 1>& theta, const Rest& rest, const Params& p) {
     using std::sin;
-    const T theta = bendlab::hinge_angle<T>(y.template segment<3>(0), y.template segment<3>(3),
-                                            y.template segment<3>(6));
-    return (4.0 * p.k_bend * rest.weight) * bendlab::square(sin(0.5 * (theta - rest.rest_angle)));
+    return (4.0 * p.k_bend * rest.weight) * bendlab::square(sin(0.5 * (theta[0] - rest.rest_angle)));
   }
 };
