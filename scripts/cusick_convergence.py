@@ -8,6 +8,10 @@ perturbation_mode N: a 1 mm cos(N phi) perturbation, which seeds an N-node drape
 refinement) or "seed S" (the scene's 1 mm uniform random perturbation with seed S: which node counts occur).
 
     nice -n 10 scripts/cusick_convergence.py --models KL-midedge --rings 10 15 20 --modes 6 7 8 9 10 --out out/conv
+    nice -n 10 scripts/cusick_convergence.py --models KL-midedge --rings 10 20 30 40 --modes 8 --nested
+
+With --nested only the coarsest mesh starts from the mode or seed; every finer one starts from the previous
+mesh's converged drape (nested iteration), so the sequence follows one equilibrium.
 
 Ring counts must be multiples of 5: only then is a ring exactly on the 9 cm support edge of the 15 cm disk.
 """
@@ -20,15 +24,22 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run(args, model, rings, mode, seed):
+def run(args, model, rings, mode, seed, previous=None):
     with open(os.path.join(ROOT, "examples/scenes/cusick_drape.json")) as f:
         scene = json.load(f)
     scene["mesh"]["rings"] = rings
+    scene["mesh"]["segments"] = args.segments
     scene["energies"] = [{"model": "stvk"}, {"model": model}]
-    scene["initial_state"] = {"perturbation": 1e-3, "seed": seed, "perturbation_mode": mode}
+    if previous:  # nested iteration: continue the coarser mesh's drape, no new perturbation
+        scene["initial_state"] = {"transfer": {"rest_obj": os.path.abspath(os.path.join(previous, "rest.obj")),
+                                               "positions_obj": os.path.abspath(os.path.join(previous, "final.obj"))}}
+    else:
+        scene["initial_state"] = {"perturbation": 1e-3, "seed": seed, "perturbation_mode": mode}
     scene["solver"]["max_iterations"] = args.max_iterations
-    scene["outputs"]["obj"] = scene["outputs"]["vtk"] = False
-    tag = f"{model}_r{rings}_" + (f"mode{mode}" if mode else f"seed{seed}")
+    scene["solver"]["load_steps"] = args.load_steps
+    scene["outputs"]["vtk"] = False
+    scene["outputs"]["obj"] = True  # for pictures, and the next mesh of --nested starts from rest.obj, final.obj
+    tag = f"{model}_s{args.segments}_l{args.load_steps}_r{rings}_" + (f"mode{mode}" if mode else f"seed{seed}") + ("_nested" if args.nested else "")
     out = os.path.join(args.out, tag)
     os.makedirs(out, exist_ok=True)
     path = os.path.join(out, "scene.json")
@@ -36,18 +47,20 @@ def run(args, model, rings, mode, seed):
         json.dump(scene, f, indent=1)
     with open(os.path.join(out, "log.txt"), "w") as log:
         rc = subprocess.call([args.bendlab, "run", path, "--out", out], stdout=log, stderr=subprocess.STDOUT)
-    start = f"mode {mode}" if mode else f"seed {seed}"
+    start = (f"mode {mode}" if mode else f"seed {seed}") + (f" from r{previous.split('_r')[-1].split('_')[0]}" if previous else "")
     try:
         with open(os.path.join(out, "result.json")) as f:
             r = json.load(f)
     except (OSError, ValueError):
-        return f"| {model} | {rings} | {start} | failed (exit {rc}, see {out}/log.txt) | | | | | |"
-    s = r["solver"]
+        return f"| {model} | {rings} | {start} | failed (exit {rc}, see {out}/log.txt) | | | | | |", None
+    # One solve reports under "solver"; load stepping reports its steps and the totals at the top level.
+    s = r.get("solver") or {"status": r["status"], "seconds": r["seconds"],
+                            "iterations": sum(step["iterations"] for step in r["load_steps"])}
     energy = sum(r["energies_J"].values())
     lam = r.get("stability", {}).get("eigenvalues_J_per_m2", [float("nan")])[0]
     c = r["cusick"]
     return (f"| {model} | {rings} | {start} | {c['drape_coefficient']:.4f} | {c['nodes']} | {energy * 1e3:.5f} | "
-            f"{s['status']} {s['iterations']} | {lam:.2g} | {s['seconds']:.1f} |")
+            f"{s['status']} {s['iterations']} | {lam:.2g} | {s['seconds']:.1f} |"), out
 
 
 def main():
@@ -56,7 +69,14 @@ def main():
     p.add_argument("--rings", nargs="+", type=int, default=[10, 15, 20])
     p.add_argument("--modes", nargs="*", type=int, default=[], help="cos(N phi) starts")
     p.add_argument("--seeds", nargs="*", type=int, default=[], help="random starts")
+    p.add_argument("--segments", type=int, default=6,
+                   help="mesh.segments: triangles around the centre; ring k has segments*k vertices, so the mesh has "
+                        "segments-fold rotational symmetry")
+    p.add_argument("--load-steps", type=int, default=1, help="solver.load_steps: gravity in this many increments")
     p.add_argument("--max-iterations", type=int, default=2000)
+    p.add_argument("--nested", action="store_true",
+                   help="nested iteration: only the coarsest mesh starts from the mode or seed; each finer one "
+                        "starts from the previous mesh's drape (initial_state.transfer), so all follow one drape")
     p.add_argument("--bendlab", default=os.path.join(ROOT, "build/apps/bendlab"))
     p.add_argument("--out", default="out/cusick_convergence")
     args = p.parse_args()
@@ -66,11 +86,19 @@ def main():
     print("| model | rings | start | DC | nodes | E [mJ] | solver | lambda_min [J/m^2] | time [s] |")
     print("|---|---|---|---|---|---|---|---|---|")
     for model in args.models:
-        for rings in args.rings:
-            for mode in args.modes:
-                print(run(args, model, rings, mode, 1), flush=True)
-            for seed in args.seeds:
-                print(run(args, model, rings, 0, seed), flush=True)
+        starts = [(mode, 1) for mode in args.modes] + [(0, seed) for seed in args.seeds]
+        if args.nested:
+            for mode, seed in starts:
+                previous = None
+                for rings in sorted(args.rings):
+                    row, previous = run(args, model, rings, mode, seed, previous)
+                    print(row, flush=True)
+                    if previous is None:
+                        break  # a failed run leaves nothing to continue from
+        else:
+            for rings in args.rings:
+                for mode, seed in starts:
+                    print(run(args, model, rings, mode, seed)[0], flush=True)
 
 
 if __name__ == "__main__":

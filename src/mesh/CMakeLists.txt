@@ -6,6 +6,7 @@ add_library(bendlab_mesh
   obj_io.cpp
   vtk_writer.cpp
   curvature.cpp
+  deformation_transfer.cpp
 )
 target_link_libraries(bendlab_mesh PUBLIC bendlab_options)
 target_link_libraries(bendlab_mesh PRIVATE tinyobjloader::tinyobjloader_double)

@@ -85,6 +85,14 @@ struct InitialStateSpec {
   /// An OBJ file with the start positions (same vertex count and order as the mesh; its faces are ignored) —
   /// e.g. a previous run's final.obj, to continue from it. Empty: the rest positions.
   std::string positions_obj;
+  /// Start from another mesh's solution of the same rest surface (nested iteration: a refined mesh continues a
+  /// coarser one's drape, so both are the same equilibrium): `transfer_rest_obj` is that mesh at rest (e.g. its
+  /// run's rest.obj), `transfer_positions_obj` its deformed positions (final.obj). Each vertex starts at its rest
+  /// position plus the other mesh's displacement at the closest point of its rest surface (`transfer_deformation`,
+  /// allowed up to one longest edge of the other mesh away); held vertices stay at rest. Both empty:
+  /// unused; not together with positions_obj.
+  std::string transfer_rest_obj;
+  std::string transfer_positions_obj;
   double perturbation = 0.0;  ///< m: amplitude of the out-of-plane perturbation of the free vertices
   /// 0: z += perturbation·u, u uniform in [−1, 1] per free vertex (seeded). n ≥ 1: z += perturbation·cos(n·φ),
   /// φ = atan2(y, x) of the vertex's start position about the z axis — seeds an n-fold drape (n Cusick nodes),

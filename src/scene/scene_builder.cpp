@@ -8,6 +8,7 @@
 #include <bendlab/common/error.hpp>
 #include <bendlab/energies/calibration.hpp>
 #include <bendlab/energies/registry.hpp>
+#include <bendlab/mesh/deformation_transfer.hpp>
 #include <bendlab/mesh/face_areas.hpp>
 #include <bendlab/mesh/obj_io.hpp>
 #include <bendlab/mesh/validate.hpp>
@@ -78,6 +79,28 @@ Eigen::VectorXd dead_load(const LoadSpec& l, const TriangleMesh& rest, const Eig
     }
   return f;
 }
+
+// initial_state.transfer: the other mesh's deformation at this mesh's rest positions. The rest surfaces may
+// differ by a mesh's own discretisation (a finer disk's rim lies outside the coarser one's inscribed polygon, by
+// its sagitta), so a vertex may be up to one longest edge of the other mesh away from it.
+Positions transferred_start(const InitialStateSpec& init, const TriangleMesh& rest) {
+  const TriangleMesh from_rest = read_obj(init.transfer_rest_obj);
+  const TriangleMesh from_final = read_obj(init.transfer_positions_obj);
+  if (from_final.num_vertices() != from_rest.num_vertices())
+    throw ParameterError(detail::concat("initial_state.transfer: positions_obj '", init.transfer_positions_obj, "' has ",
+                                        from_final.num_vertices(), " vertices, rest_obj '", init.transfer_rest_obj,
+                                        "' ", from_rest.num_vertices(), "; they must be one mesh (rest and deformed)"));
+  double longest_edge = 0.0;
+  for (int t = 0; t < from_rest.num_faces(); ++t)
+    for (int k = 0; k < 3; ++k)
+      longest_edge = std::max(longest_edge, (from_rest.V.row(from_rest.F(t, k)) -
+                                             from_rest.V.row(from_rest.F(t, (k + 1) % 3))).norm());
+  try {
+    return transfer_deformation(from_rest, from_final.V, rest.V, longest_edge);
+  } catch (const ParameterError& e) {
+    throw ParameterError(detail::concat("initial_state.transfer: ", e.what()));
+  }
+}
 }  // namespace
 
 TriangleMesh make_scene_mesh(const MeshSpec& s, std::optional<QuadGrid>* grid) {
@@ -132,6 +155,13 @@ std::unique_ptr<BuiltScene> build_scene(const Scene& scene) {
       throw ParameterError(detail::concat("initial_state.positions_obj: '", scene.initial_state.positions_obj, "' has ",
                                           start.num_vertices(), " vertices, the mesh ", b->rest.num_vertices()));
     b->start = as_dof_vector(start.V);
+  }
+  if (!scene.initial_state.transfer_rest_obj.empty()) {
+    b->start = as_dof_vector(transferred_start(scene.initial_state, b->rest));
+    // Held vertices stay where the constraints put them (at rest): the other mesh's support edge is a polygon
+    // inscribed in this one's, so a held vertex just outside it would otherwise take up a little of the free
+    // fabric's displacement and hold the sheet there.
+    for (int v : b->fixed_vertices) b->start.segment<3>(3 * v) = b->rest.V.row(v).transpose();
   }
   if (scene.initial_state.perturbation > 0.0) {
     const InitialStateSpec& init = scene.initial_state;

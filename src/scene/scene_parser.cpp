@@ -253,6 +253,14 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
   if (auto i = root.object("initial_state")) {
     const std::string path = i->string("positions_obj", "");
     if (!path.empty()) scene.initial_state.positions_obj = resolve_path(base_directory, path);
+    if (auto t = i->object("transfer")) {
+      if (!path.empty())
+        i->fail("transfer", "cannot be given together with positions_obj (both set the start positions); keep one");
+      scene.initial_state.transfer_rest_obj = resolve_path(base_directory, t->string("rest_obj", std::nullopt));
+      scene.initial_state.transfer_positions_obj =
+          resolve_path(base_directory, t->string("positions_obj", std::nullopt));
+      t->finish();
+    }
     scene.initial_state.perturbation = i->number("perturbation", 0.0, 0.0, kInf);
     scene.initial_state.perturbation_mode = i->integer("perturbation_mode", 0, 0, 1000);
     scene.initial_state.seed = static_cast<unsigned>(i->integer("seed", 1, 0, kMaxInt));

@@ -18,8 +18,11 @@ namespace {
 constexpr double kMaxBuiltVertices = 400;
 
 bool small_enough_to_build(const bendlab::Scene& scene) {
-  // An OBJ mesh or start-position file is a path in the input: the fuzzer must not read arbitrary files.
-  if (scene.mesh.kind == bendlab::MeshSpec::Kind::Obj || !scene.initial_state.positions_obj.empty()) return false;
+  // An OBJ mesh, start-position or transfer file is a path in the input: the fuzzer must not read arbitrary files.
+  const bendlab::InitialStateSpec& start = scene.initial_state;
+  if (scene.mesh.kind == bendlab::MeshSpec::Kind::Obj || !start.positions_obj.empty() ||
+      !start.transfer_rest_obj.empty())
+    return false;
   return bendlab::generated_vertex_bound(scene.mesh) <= kMaxBuiltVertices;
 }
 }  // namespace

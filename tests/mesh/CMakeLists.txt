@@ -6,5 +6,6 @@ bendlab_add_test_binary(test_mesh
   obj_io.cpp
   vtk_writer.cpp
   curvature.cpp
+  deformation_transfer.cpp
 )
 target_link_libraries(test_mesh PRIVATE bendlab_mesh)

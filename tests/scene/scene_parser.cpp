@@ -1,10 +1,13 @@
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include <catch2/catch.hpp>
 
 #include <bendlab/common/error.hpp>
 #include <bendlab/energies/registry.hpp>
+#include <bendlab/mesh/generators.hpp>
+#include <bendlab/mesh/obj_io.hpp>
 #include <bendlab/scene/scene_builder.hpp>
 #include <bendlab/scene/scene_parser.hpp>
 
@@ -150,6 +153,45 @@ TEST_CASE("Scene builder: perturbation_mode n starts every free vertex at z = a�
   CHECK(free == 61 - 7);  // ring k at k cm: rings 0 and 1 (1 + 6 vertices) lie within the 1.5 cm clamp
   CHECK_THROWS_WITH(parse_scene_text(scene_with(R"("initial_state": {"perturbation_mode": -1})")),
                     Contains("initial_state.perturbation_mode"));
+}
+
+TEST_CASE("Scene builder: initial_state.transfer starts from another mesh's solution of the same sheet",
+          "[scene][transfer]") {
+  // A 2 × 2-cell solution sheared by the affine map z = 0.3·x + 0.1·y carried to the scene's 4 × 4 cells: the
+  // piecewise-linear transfer is exact for an affine displacement, so the start is that map at every vertex up to
+  // round-off (1e-15 m on 0.1 m coordinates, ~50 ulp).
+  const std::string dir = (std::filesystem::temp_directory_path() / "bendlab_scene_transfer").string();
+  std::filesystem::create_directories(dir);
+  const TriangleMesh coarse = make_rectangle(0.1, 0.1, 2, 2);
+  TriangleMesh sheared = coarse;
+  sheared.V.col(2) = 0.3 * coarse.V.col(0) + 0.1 * coarse.V.col(1);
+  write_obj(dir + "/rest.obj", coarse);
+  write_obj(dir + "/final.obj", sheared);
+  const std::string transfer =
+      R"("initial_state": {"transfer": {"rest_obj": ")" + dir + R"(/rest.obj", "positions_obj": ")" + dir + R"(/final.obj"}})";
+  const Scene s = parse_scene_text(R"({"mesh": {"generator": "rectangle", "width": 0.1, "height": 0.1, "nx": 4, "ny": 4},
+      "energies": [{"model": "stvk"}], "constraints": {"pins": [24]}, )" + transfer + "}");
+  const auto b = build_scene(s);
+  for (int v = 0; v < b->rest.num_vertices(); ++v) {
+    INFO("vertex " << v);
+    // The pinned corner (0.1, 0.1) stays at rest, where the constraint holds it, not at the transferred z = 0.04.
+    const double z = v == 24 ? 0.0 : 0.3 * b->rest.V(v, 0) + 0.1 * b->rest.V(v, 1);
+    CHECK(b->start[3 * v] == Approx(b->rest.V(v, 0)).margin(1e-15));
+    CHECK(b->start[3 * v + 2] == Approx(z).margin(1e-15));
+  }
+  // Another surface (a sheet 10 cm higher) is refused with the vertex named; so are both start sources at once.
+  TriangleMesh lifted = coarse;
+  lifted.V.col(2).array() += 0.1;
+  write_obj(dir + "/lifted.obj", lifted);
+  const std::string lifted_transfer =
+      R"("initial_state": {"transfer": {"rest_obj": ")" + dir + R"(/lifted.obj", "positions_obj": ")" + dir + R"(/lifted.obj"}})";
+  CHECK_THROWS_WITH(build_scene(parse_scene_text(scene_with(lifted_transfer))),
+                    Contains("initial_state.transfer") && Contains("vertex 0") && Contains("same rest surface"));
+  CHECK_THROWS_WITH(parse_scene_text(scene_with(
+                        R"("initial_state": {"positions_obj": "a.obj", "transfer": {"rest_obj": "a.obj", "positions_obj": "b.obj"}})")),
+                    Contains("initial_state.transfer") && Contains("positions_obj"));
+  CHECK_THROWS_WITH(parse_scene_text(scene_with(R"("initial_state": {"transfer": {"rest_obj": "a.obj"}})")),
+                    Contains("initial_state.transfer.positions_obj"));
 }
 
 TEST_CASE("register_model: a user's model is valid in scenes - a taken id or an empty factory is refused",
