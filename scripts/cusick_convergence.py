@@ -28,7 +28,14 @@ def run(args, model, rings, mode, seed, previous=None):
     with open(os.path.join(ROOT, "examples/scenes/cusick_drape.json")) as f:
         scene = json.load(f)
     scene["mesh"]["rings"] = rings
-    scene["mesh"]["segments"] = args.segments
+    if args.segments is not None:
+        scene["mesh"]["segments"] = args.segments
+    if args.grading is not None:
+        scene["mesh"]["grading"] = {"radius": 0.09, "exponent": args.grading}
+    if args.load_steps is not None:
+        scene["solver"]["load_steps"] = args.load_steps
+    if args.youngs_modulus:
+        scene["material"]["youngs_modulus"] = args.youngs_modulus
     scene["energies"] = [{"model": "stvk"}, {"model": model}]
     if previous:  # nested iteration: continue the coarser mesh's drape, no new perturbation
         scene["initial_state"] = {"transfer": {"rest_obj": os.path.abspath(os.path.join(previous, "rest.obj")),
@@ -36,10 +43,13 @@ def run(args, model, rings, mode, seed, previous=None):
     else:
         scene["initial_state"] = {"perturbation": 1e-3, "seed": seed, "perturbation_mode": mode}
     scene["solver"]["max_iterations"] = args.max_iterations
-    scene["solver"]["load_steps"] = args.load_steps
+    if previous:
+        scene["solver"]["load_steps"] = 1  # the transferred drape already carries the whole load
     scene["outputs"]["vtk"] = False
     scene["outputs"]["obj"] = True  # for pictures, and the next mesh of --nested starts from rest.obj, final.obj
-    tag = f"{model}_s{args.segments}_l{args.load_steps}_r{rings}_" + (f"mode{mode}" if mode else f"seed{seed}") + ("_nested" if args.nested else "")
+    grading = scene["mesh"].get("grading", {}).get("exponent", 1)
+    tag = (f"{model}_s{scene['mesh'].get('segments', 6)}_l{scene['solver'].get('load_steps', 1)}_g{grading:g}_"
+           + (f"E{args.youngs_modulus:g}_" if args.youngs_modulus else "") + f"r{rings}_") + (f"mode{mode}" if mode else f"seed{seed}") + ("_nested" if args.nested else "")
     out = os.path.join(args.out, tag)
     os.makedirs(out, exist_ok=True)
     path = os.path.join(out, "scene.json")
@@ -69,10 +79,16 @@ def main():
     p.add_argument("--rings", nargs="+", type=int, default=[10, 15, 20])
     p.add_argument("--modes", nargs="*", type=int, default=[], help="cos(N phi) starts")
     p.add_argument("--seeds", nargs="*", type=int, default=[], help="random starts")
-    p.add_argument("--segments", type=int, default=6,
-                   help="mesh.segments: triangles around the centre; ring k has segments*k vertices, so the mesh has "
+    p.add_argument("--segments", type=int, default=None,
+                   help="mesh.segments (default: the scene's): ring k has segments*k vertices, so the mesh has "
                         "segments-fold rotational symmetry")
-    p.add_argument("--load-steps", type=int, default=1, help="solver.load_steps: gravity in this many increments")
+    p.add_argument("--load-steps", type=int, default=None,
+                   help="solver.load_steps (default: the scene's): gravity in this many increments")
+    p.add_argument("--grading", type=float, default=None,
+                   help="mesh.grading exponent p (default: the scene's; 1: uniform rings): rings crowded towards the "
+                        "9 cm support edge, where the drape has a boundary layer")
+    p.add_argument("--youngs-modulus", type=float, default=None,
+                   help="material.youngs_modulus in Pa (default: the scene's): the membrane stiffness E h")
     p.add_argument("--max-iterations", type=int, default=2000)
     p.add_argument("--nested", action="store_true",
                    help="nested iteration: only the coarsest mesh starts from the mode or seed; each finer one "

@@ -1,6 +1,7 @@
 #include <bendlab/mesh/generators.hpp>
 #include <bendlab/mesh/shell_generators.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -289,6 +290,29 @@ TriangleMesh make_disk(double radius, int num_rings, int num_segments0) {
     }
   }
   return mesh;
+}
+
+TriangleMesh grade_disk_radially(const TriangleMesh& disk, double focus_radius, double exponent) {
+  constexpr const char* fn = "grade_disk_radially";
+  if (disk.num_vertices() == 0 || (disk.V.col(2).array() != 0.0).any())
+    throw ParameterError(detail::concat(fn, ": the disk must be a non-empty mesh in the z = 0 plane"));
+  const double R = disk.V.leftCols<2>().rowwise().norm().maxCoeff();
+  if (!(focus_radius > 0.0 && focus_radius < R))
+    throw ParameterError(detail::concat(fn, ": focus_radius = ", focus_radius, " m; must lie in (0, ", R,
+                                        ") (inside the disk)"));
+  if (!(exponent >= 1.0 && std::isfinite(exponent)))
+    throw ParameterError(detail::concat(fn, ": exponent = ", exponent, "; must be finite and >= 1"));
+  const double s0 = focus_radius / R;
+  const auto g = [&](double s) {
+    return s >= s0 ? s0 + (1.0 - s0) * std::pow((s - s0) / (1.0 - s0), exponent)
+                   : s0 - s0 * std::pow((s0 - s) / s0, exponent);
+  };
+  TriangleMesh graded = disk;
+  for (int v = 0; v < graded.num_vertices(); ++v) {
+    const double r = graded.V.row(v).head<2>().norm();
+    if (r > 0.0) graded.V.row(v).head<2>() *= R * g(std::min(r / R, 1.0)) / r;
+  }
+  return graded;
 }
 
 TriangleMesh make_cylinder(double radius, double length, int n_around, int n_along) {

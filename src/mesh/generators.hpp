@@ -103,6 +103,20 @@ TriangleMesh make_equilateral_sheet(double width, double height, double edge_len
 /// \param num_segments0  vertices on the innermost ring, >= 3
 TriangleMesh make_disk(double radius, int num_rings, int num_segments0 = 6);
 
+/// The radial grading of a disk mesh towards the circle of radius `focus_radius`: every vertex at distance r from
+/// the origin (in the plane, R = the largest r) moves radially to R·g(r/R) with, for s0 = focus_radius/R and
+/// exponent p,
+///   g(s) = s0 + (1 − s0)·((s − s0)/(1 − s0))^p  for s ≥ s0,   g(s) = s0 − s0·((s0 − s)/s0)^p  for s < s0.
+/// g is increasing with g(0) = 0, g(s0) = s0 and g(1) = 1, so the outline, the order of the rings and a ring on
+/// the focus circle stay; for p > 1 the rings crowd towards the focus circle (the spacing of the first ring
+/// next to it shrinks like h^p for a uniform spacing h) and spread out elsewhere (by up to p at the centre and
+/// rim). For a boundary layer along a circle — a clamped edge — at the cost of anisotropic triangles there.
+///
+/// \param disk          a mesh in the z = 0 plane centred at the origin (e.g. `make_disk`), not modified
+/// \param focus_radius  metres, in (0, R)
+/// \param exponent      p, finite and >= 1 (1: no change)
+TriangleMesh grade_disk_radially(const TriangleMesh& disk, double focus_radius, double exponent);
+
 /// An open cylinder (no caps) of radius `radius` about the z axis, from z = 0 to z = length, outward normals.
 ///
 /// Vertex j·n_around + i is at angle 2π·i/n_around on ring z = j·length/n_along (i = 0..n_around−1,

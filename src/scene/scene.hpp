@@ -26,6 +26,9 @@ struct MeshSpec {
   double radius = 0.15;  ///< disk: m
   int rings = 15;        ///< disk: rings of vertices (ring k at radius k·radius/rings)
   int segments = 6;      ///< disk: vertices on the innermost ring (6: near-equilateral)
+  /// disk: rings crowded towards the circle of this radius (m) by `grade_disk_radially`; 0: uniform rings
+  double grading_radius = 0.0;
+  double grading_exponent = 1.0;  ///< disk: the grading's exponent p >= 1 (1: uniform)
   double width = 0.5, height = 0.5;  ///< rectangle, equilateral: m
   int nx = 20, ny = 20;              ///< rectangle: cells
   TriangulationPattern pattern = TriangulationPattern::Regular;  ///< rectangle

@@ -106,7 +106,10 @@ Positions transferred_start(const InitialStateSpec& init, const TriangleMesh& re
 TriangleMesh make_scene_mesh(const MeshSpec& s, std::optional<QuadGrid>* grid) {
   TriangleMesh mesh;
   switch (s.kind) {
-    case MeshSpec::Kind::Disk: mesh = make_disk(s.radius, s.rings, s.segments); break;
+    case MeshSpec::Kind::Disk:
+      mesh = make_disk(s.radius, s.rings, s.segments);
+      if (s.grading_radius > 0.0) mesh = grade_disk_radially(mesh, s.grading_radius, s.grading_exponent);
+      break;
     case MeshSpec::Kind::Rectangle:
       mesh = make_rectangle(s.width, s.height, s.nx, s.ny, s.pattern);
       if (grid) *grid = quad_grid_view(s.nx, s.ny);

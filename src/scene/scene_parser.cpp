@@ -55,6 +55,11 @@ MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
     s.radius = j.number("radius", s.radius, 0.0, kInf, true);
     s.rings = j.integer("rings", s.rings, 1, 2000);
     s.segments = j.integer("segments", s.segments, 3, 64);
+    if (auto g = j.object("grading")) {
+      s.grading_radius = g->number("radius", std::nullopt, 0.0, s.radius, true, true);
+      s.grading_exponent = g->number("exponent", std::nullopt, 1.0, 100.0);
+      g->finish();
+    }
   } else if (generator == "rectangle") {
     s.kind = MeshSpec::Kind::Rectangle;
     s.width = j.number("width", s.width, 0.0, kInf, true);

@@ -25,12 +25,15 @@ std::vector<EquilibriumPoint> load_stepping(const EnergyFunction& internal, cons
     const Eigen::VectorXd x_k = x;
     x = 2.0 * x_k - x_previous;
     SolverSummary s = solve_static(f, dofs, x, options);
+    int iterations = s.iterations;
+    double seconds = s.seconds, linear_solver_seconds = s.linear_solver_seconds;
     if (!s.converged()) {
       x = x_k;
       s = solve_static(f, dofs, x, options);
+      iterations += s.iterations, seconds += s.seconds, linear_solver_seconds += s.linear_solver_seconds;
     }
     x_previous = x_k;
-    EquilibriumPoint p{f.load_factor(), x, s.iterations, s.converged(), s.status};
+    EquilibriumPoint p{f.load_factor(), x, iterations, s.converged(), s.status, seconds, linear_solver_seconds};
     path.push_back(p);
     if (per_step) per_step(path.back());
     if (!s.usable) break;

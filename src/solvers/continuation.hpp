@@ -33,6 +33,11 @@ struct EquilibriumPoint {
   int iterations = 0;        ///< Newton (or corrector) iterations that found it
   bool converged = false;
   SolverStatus status = SolverStatus::Converged;  ///< load stepping: the step's solver status
+  /// Load stepping: wall time of the step's solves and their linear-solve part (s), both attempts when the
+  /// secant predictor's solve failed and the step was solved again from the last point (`iterations` then
+  /// counts both too: the cost of the step, not of its last attempt).
+  double seconds = 0.0;
+  double linear_solver_seconds = 0.0;
 };
 
 /// Load stepping from x (λ = 0 state) to λ_end in `steps` equal increments; returns the K points and leaves x at

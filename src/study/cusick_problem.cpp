@@ -22,12 +22,13 @@ std::string safe(std::string id) {
 }  // namespace
 
 const CusickReference& cusick_reference() {
-  // Measured (docs/scenes.md, "Drape convergence": scripts/cusick_convergence.py, KL-midedge at 10/15/20/25
-  // rings, perturbation_mode 8: DC 0.3945, 0.3859, 0.3515, 0.3759). KL-midedge because it is the most accurate
+  // Measured (docs/scenes.md, "Drape convergence": scripts/cusick_convergence.py on the default scene, i.e.
+  // KL-midedge + stvk on the 8-fold disk graded towards the support edge with p = 2, cos(8φ) start, 20 load
+  // steps): DC 0.4052, 0.4500, 0.4585, 0.4771 at 20/30/40/50 rings. KL-midedge because it is the most accurate
   // bending model that runs on the disk mesh with no calibration constant (docs/models.md; GH+03 depends on the
-  // triangulation); 8 nodes because the scene's default seed (1) gives KL-midedge 8 nodes at 20 rings. The
-  // sequence is not monotone, so no order is fitted: the error is the largest DC change of the last two steps.
-  static const CusickReference reference{"KL-midedge", 25, 8, 0.3759, 0.034};
+  // triangulation). The sequence still rises (by 0.045, 0.009, 0.019), so it is not converged and no order can be
+  // fitted: the stated error is the last change, an estimate, not a bound.
+  static const CusickReference reference{"KL-midedge", 50, 8, 0.4771, 0.019};
   return reference;
 }
 
@@ -46,23 +47,24 @@ std::string CusickProblem::quantity() const {
 
 std::string CusickProblem::reference_source() const {
   const CusickReference& ref = cusick_reference();
-  char text[600];
+  char text[800];
   std::snprintf(text, sizeof text,
-                "DC = %.4f +- %.3f of %s + stvk at %d rings on its %d-node drape (started in perturbation_mode %d), "
-                "measured in docs/scenes.md (Drape convergence); +- is the largest DC change of the last two "
-                "refinement steps. A run that falls into another node count (see its note) differs from it by more "
-                "than discretisation error",
+                "DC = %.4f +- %.3f of %s + stvk at %d rings on its %d-node drape (the default scene's protocol: "
+                "8-fold disk graded towards the support edge, perturbation_mode %d, 20 load steps), measured in "
+                "docs/scenes.md (Drape convergence); +- is the DC change of the last refinement step (an estimate: "
+                "the sequence is not converged). A run that falls into another node count (see its note) is "
+                "another drape",
                 ref.drape_coefficient, ref.discretisation_error, ref.model.c_str(), ref.rings, ref.nodes, ref.nodes);
   return text;
 }
 
 std::vector<int> CusickProblem::resolutions(bool quick) const {
-  // Multiples of 5 only: ring k lies at k·15 cm/rings, so only then is a ring exactly on the 9 cm edge of the
-  // support (docs/scenes.md); at 6 or 8 rings the held region is the 7.5 cm disk and the specimen hangs from a
-  // smaller support — a different test (measured: DC 0.31 and 0.39 for GH+03 against 0.55 at 10 rings). Four
-  // resolutions, up to the reference's 20 rings.
+  // Multiples of 5 only: ring k lies at 15 cm·g(k/rings) (the scene's grading keeps g(0.6) = 0.6), so only then
+  // is a ring exactly on the 9 cm edge of the support (docs/scenes.md); at 6 or 8 rings the held region is a
+  // smaller disk and the specimen hangs from a smaller support — a different test. Four resolutions, up to 30
+  // rings (the default scene's).
   if (quick) return {5};
-  return {5, 10, 15, 20};
+  return {10, 15, 20, 30};
 }
 
 std::vector<std::string> CusickProblem::patterns(const ModelInfo& model) const { return {"disk"}; }

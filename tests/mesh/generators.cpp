@@ -265,6 +265,35 @@ TEST_CASE("make_disk: counts, boundary on the circle, area, triangle quality", "
   REQUIRE_THROWS_WITH(make_disk(-2.0, 3), Contains("radius"));
 }
 
+TEST_CASE("grade_disk_radially: rings crowd towards the focus circle; outline, ring order and focus ring stay",
+          "[mesh]") {
+  // 15 cm disk, 20 rings of 7.5 mm, focus 9 cm (ring 12), p = 2: ring k moves to R·g(k/20) with s0 = 0.6, so the
+  // first ring outside the focus sits at 0.09 + 0.06·(0.05/0.4)² = 0.0909375 m and the first inside at
+  // 0.09 − 0.09·(0.05/0.6)² = 0.089375 m; the rim and the centre stay. Radii are closed forms of the ring
+  // radii, so they hold to round-off (1e-15 m on 0.15 m: ~50 ulp).
+  const double R = 0.15;
+  const TriangleMesh uniform = make_disk(R, 20, 8);
+  const TriangleMesh graded = grade_disk_radially(uniform, 0.09, 2.0);
+  REQUIRE(graded.num_vertices() == uniform.num_vertices());
+  REQUIRE((graded.F.array() == uniform.F.array()).all());
+  REQUIRE_NOTHROW(validate_mesh(graded));
+  require_flat_and_up(graded);
+  const auto ring_radius = [&](int k) { return graded.V.row(1 + 8 * (k - 1) * k / 2).norm(); };
+  CHECK(ring_radius(12) == Approx(0.09).margin(1e-15));
+  CHECK(ring_radius(13) == Approx(0.0909375).margin(1e-15));
+  CHECK(ring_radius(11) == Approx(0.089375).margin(1e-15));
+  CHECK(ring_radius(20) == Approx(R).margin(1e-15));
+  CHECK(graded.V.row(0).norm() == 0.0);
+  for (int k = 2; k <= 20; ++k) CHECK(ring_radius(k) > ring_radius(k - 1));
+  // Each vertex moves along its own ray (the angle is kept).
+  for (int v = 1; v < graded.num_vertices(); ++v)
+    CHECK(graded.V.row(v).normalized().dot(uniform.V.row(v).normalized()) == Approx(1.0).margin(1e-15));
+  // p = 1 is the identity.
+  CHECK((grade_disk_radially(uniform, 0.09, 1.0).V - uniform.V).cwiseAbs().maxCoeff() < 1e-16);
+  CHECK_THROWS_WITH(grade_disk_radially(uniform, 0.2, 2.0), Contains("focus_radius") && Contains("(0, 0.15)"));
+  CHECK_THROWS_WITH(grade_disk_radially(uniform, 0.09, 0.5), Contains("exponent") && Contains(">= 1"));
+}
+
 TEST_CASE("make_cylinder: on the cylinder, outward normals, two boundary loops", "[mesh]") {
   const double r = 0.4, L = 2.5;
   const int na = 16, nl = 7;

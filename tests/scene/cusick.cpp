@@ -82,7 +82,8 @@ TEST_CASE("Cusick drape: the drape coefficient falls as the bending rigidity fal
 }
 
 TEST_CASE("Cusick drape: every back end settles into the same drape from near it", "[scene][cusick]") {
-  // From the flat start the back ends follow different paths and can end in different stable drapes (measured:
+  // From the flat start the back ends follow different paths and can end in different stable drapes (measured on
+  // the earlier scene, GH+03 from a random start:
   // Newton DC 0.55 with 7 nodes, NLopt L-BFGS DC 0.78 with 2 nodes and 40 % more energy, both with a positive
   // smallest Hessian eigenvalue; docs/scenes.md) — real fabrics have several stable drapes too. What must not
   // depend on the back end is the equilibrium itself: started from Newton's drape perturbed by 0.1 mm, each back
@@ -96,6 +97,8 @@ TEST_CASE("Cusick drape: every back end settles into the same drape from near it
     Scene s = cusick(10, 5.8e-6, backend);
     s.initial_state.positions_obj = dir + "/final.obj";
     s.initial_state.perturbation = 1e-4;
+    s.initial_state.perturbation_mode = 0;  // a random 0.1 mm kick, not one along the drape's own 8-fold symmetry
+    s.static_solve->load_steps = 1;  // the start already carries the whole load
     s.static_solve->solver.max_iterations = 20000;
     const nlohmann::json r = run(s, "backend_" + backend);
     INFO(backend << ": DC " << r["cusick"]["drape_coefficient"].get<double>() << " vs Newton " << dc);
