@@ -265,7 +265,7 @@ TEST_CASE("make_disk: counts, boundary on the circle, area, triangle quality", "
   REQUIRE_THROWS_WITH(make_disk(-2.0, 3), Contains("radius"));
 }
 
-TEST_CASE("grade_disk_radially: rings crowd towards the focus circle; outline, ring order and focus ring stay",
+TEST_CASE("grade_disk_radially: rings crowd towards the focus circle, outline, ring order and focus ring stay",
           "[mesh]") {
   // 15 cm disk, 20 rings of 7.5 mm, focus 9 cm (ring 12), p = 2: ring k moves to R·g(k/20) with s0 = 0.6, so the
   // first ring outside the focus sits at 0.09 + 0.06·(0.05/0.4)² = 0.0909375 m and the first inside at

@@ -147,6 +147,24 @@ TEST_CASE("Scene clamp motion: a strip whose right clamp is lifted bends into a 
   CHECK(r["energies_J"]["GH+03"].get<double>() > 0.0);
 }
 
+TEST_CASE("Load stepping: result.json's solver holds the totals over the steps", "[scene]") {
+  // The study and scripts read the cost of a solve from "solver" whether or not the loads were stepped.
+  Scene s = read_scene(kExamples + "pinned_sheet.json");
+  s.mesh.nx = s.mesh.ny = 6;
+  s.constraints.pins = {0, 6};
+  s.static_solve->load_steps = 3;
+  s.static_solve->stability = false;
+  const nlohmann::json r = run(s, "load_step_totals");
+  REQUIRE(r["load_steps"].size() == 3);
+  int iterations = 0;
+  for (const auto& step : r["load_steps"]) iterations += step["iterations"].get<int>();
+  CHECK(r["solver"]["iterations"].get<int>() == iterations);
+  CHECK(iterations >= 3);  // at least one Newton step per load step: each step changes the load
+  CHECK(r["solver"]["status"].get<std::string>() == "converged");
+  CHECK(r["solver"]["seconds"].get<double>() > 0.0);
+  CHECK(r["solver"]["linear_solver_seconds"].get<double>() <= r["solver"]["seconds"].get<double>());
+}
+
 TEST_CASE("Obstacle example scenes: NLopt and Ceres end above the obstacle, never through it", "[scene][contact]") {
   // The table-corner and sphere-drape scenes at 8 × 8 cells, solved by the gradient back ends, which take no step
   // bound: their evaluator refuses a trial whose path crosses the obstacle (free_dof_evaluator.hpp). The sheets
