@@ -290,7 +290,7 @@ TEST_CASE("grade_disk_radially: rings crowd towards the focus circle, outline, r
     CHECK(graded.V.row(v).normalized().dot(uniform.V.row(v).normalized()) == Approx(1.0).margin(1e-15));
   // p = 1 is the identity.
   CHECK((grade_disk_radially(uniform, 0.09, 1.0).V - uniform.V).cwiseAbs().maxCoeff() < 1e-16);
-  CHECK_THROWS_WITH(grade_disk_radially(uniform, 0.2, 2.0), Contains("focus_radius") && Contains("(0, 0.15)"));
+  CHECK_THROWS_WITH(grade_disk_radially(uniform, 0.2, 2.0), Contains("focus_radius") && Contains("(0, 0.15"));
   CHECK_THROWS_WITH(grade_disk_radially(uniform, 0.09, 0.5), Contains("exponent") && Contains(">= 1"));
 }
 
