@@ -254,21 +254,18 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
         status = points.empty() ? "no steps" : to_string(points.back().status);
         // The totals over the steps, under the keys of a single solve's summary, so that a reader of
         // result.json (the study, scripts) finds the cost of the solve in one place either way.
-        nlohmann::json total_summary = {{"backend", to_string(so.backend)},
-                                        {"status", status},
-                                        {"message", detail::concat(points.size(), " of ", st.load_steps,
-                                                                   " load steps; the last: ", status)},
-                                        {"usable", usable},
-                                        {"iterations", 0},
-                                        {"seconds", 0.0},
-                                        {"linear_solver_seconds", 0.0}};
-        for (const EquilibriumPoint& p : points) {
-          total_summary["iterations"] = total_summary["iterations"].get<int>() + p.iterations;
-          total_summary["seconds"] = total_summary["seconds"].get<double>() + p.seconds;
-          total_summary["linear_solver_seconds"] =
-              total_summary["linear_solver_seconds"].get<double>() + p.linear_solver_seconds;
-        }
-        result["solver"] = total_summary;
+        int iterations = 0;
+        double seconds = 0.0, linear_solver_seconds = 0.0;
+        for (const EquilibriumPoint& p : points)
+          iterations += p.iterations, seconds += p.seconds, linear_solver_seconds += p.linear_solver_seconds;
+        result["solver"] = {{"backend", to_string(so.backend)},
+                            {"status", status},
+                            {"message", detail::concat(points.size(), " of ", st.load_steps, " load steps; the last: ",
+                                                       status)},
+                            {"usable", usable},
+                            {"iterations", iterations},
+                            {"seconds", seconds},
+                            {"linear_solver_seconds", linear_solver_seconds}};
         if (!usable) x = last_good;
       }
     } catch (const Interrupted&) {
