@@ -22,7 +22,7 @@ Scene read_scene(const std::string& path);
 
 /// The most vertices a scene's mesh generator may make (ParameterError beyond). A guard against a typo or an
 /// input (a fuzzer's, say) asking for a mesh far beyond what a solve here can handle — 2·10⁶ vertices are 6·10⁶
-/// DOFs, ~1600× the largest example scene (1261 vertices) — not a limit of the data structures. OBJ meshes are
+/// DOFs, ~540× the largest example scene (3721 vertices) — not a limit of the data structures. OBJ meshes are
 /// bounded by their file instead.
 inline constexpr double kMaxSceneVertices = 2e6;
 
