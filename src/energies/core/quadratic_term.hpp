@@ -56,8 +56,6 @@ class QuadraticTerm final : public TermBase {
   const Inner& term() const { return term_; }
   /// Q, the Hessian (J/m²) assembled at construction, 3·#V by 3·#V.
   const Eigen::SparseMatrix<double>& hessian_matrix() const { return q_; }
-  /// Q⁺, assembled from the PSD projections of the element Hessians (J/m²); Q's sparsity pattern.
-  const Eigen::SparseMatrix<double>& projected_hessian_matrix() const { return q_projected_; }
 
   Eigen::VectorXd element_values(const Eigen::VectorXd& x) const override { return term_.element_values(x); }
 
