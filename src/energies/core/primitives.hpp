@@ -14,7 +14,8 @@
 /// (tests/energies/core/primitives.cpp); the models stay single-source.
 ///
 /// A primitive type P provides
-///   - `using Base` — the linear Variables type of z, and the sizes kNumVertices, kNumVariables (of y);
+///   - `using Base` — the linear Variables type of z, and the sizes kNumVertices, kNumVariables (of y) — these,
+///     with the BaseVector/BaseMatrix types, by deriving from `PrimitiveOver<Base, K>`;
 ///   - `template <class T, class Rest> static Eigen::Matrix<T, K, 1> from_base(z, rest)` — y(z), templated, the
 ///     definition that the closed forms must agree with (InBaseVariables, element_energy.hpp, differentiates it);
 ///   - `struct Linearization` with member `y`, and `linearize(z, rest, second_order)` — y and its derivatives at z
@@ -31,6 +32,18 @@
 
 namespace bendlab {
 
+/// The members every primitive declares, derived from its linear base variables `B` (variables.hpp) and its
+/// number of reduced variables: the stencil size is B's, and the base vector and matrix have B's dimension.
+template <class B, int NumVariables>
+struct PrimitiveOver {
+  using Base = B;
+  static constexpr int kNumVertices = B::kNumVertices;
+  static constexpr int kNumVariables = NumVariables;
+  static constexpr bool kIsIdentity = false;
+  using BaseVector = Eigen::Matrix<double, B::kNumVariables, 1>;
+  using BaseMatrix = Eigen::Matrix<double, B::kNumVariables, B::kNumVariables>;
+};
+
 /// The signed dihedral angle θ of a hinge (geometry.hpp, hinge_angle) as the single reduced variable, over the
 /// edge vectors z = (e, a, b) = (x1 − x0, x2 − x0, x3 − x0).
 ///
@@ -42,13 +55,7 @@ namespace bendlab {
 /// PSD: the curvature term ψ′∇²θ is indefinite wherever ψ′ ≠ 0, and has no cheap eigen-system; with
 /// `project_psd` it is dropped, leaving the Gauss–Newton matrix max(ψ″, 0)∇θ∇θᵀ (exact where ψ′ = 0, e.g.
 /// at the rest angle of the quadratic hinge energies; a hinge's exact Hessian is indefinite everywhere else).
-struct HingeAngle {
-  using Base = EdgeVectorsFromFirst<4>;
-  static constexpr int kNumVertices = 4;
-  static constexpr int kNumVariables = 1;
-  static constexpr bool kIsIdentity = false;
-  using BaseVector = Eigen::Matrix<double, 9, 1>;
-  using BaseMatrix = Eigen::Matrix<double, 9, 9>;
+struct HingeAngle : PrimitiveOver<EdgeVectorsFromFirst<4>, 1> {
 
   template <class T, class Rest>
   static Eigen::Matrix<T, 1, 1> from_base(const Eigen::Matrix<T, 9, 1>& z, const Rest&) {
@@ -144,13 +151,7 @@ struct HingeAngle {
 /// Piola–Kirchhoff stress of ψ, up to the area factor).
 /// PSD: with `project_psd`, M is replaced by its PSD projection (closed-form 2×2 eigen-system); with a PSD hy the
 /// sum is PSD. It equals the exact Hessian whenever M is PSD (the triangle is in tension).
-struct RightCauchyGreen {
-  using Base = DeformationGradient;
-  static constexpr int kNumVertices = 3;
-  static constexpr int kNumVariables = 3;
-  static constexpr bool kIsIdentity = false;
-  using BaseVector = Eigen::Matrix<double, 6, 1>;
-  using BaseMatrix = Eigen::Matrix<double, 6, 6>;
+struct RightCauchyGreen : PrimitiveOver<DeformationGradient, 3> {
 
   template <class T, class Rest>
   static Eigen::Matrix<T, 3, 1> from_base(const Eigen::Matrix<T, 6, 1>& z, const Rest&) {
