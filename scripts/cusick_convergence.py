@@ -24,7 +24,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run(args, model, rings, mode, seed, previous=None):
+def run(args, model, rings, mode, seed, previous=None, previous_rings=None):
     with open(os.path.join(ROOT, "examples/scenes/cusick_drape.json")) as f:
         scene = json.load(f)
     scene["mesh"]["rings"] = rings
@@ -57,7 +57,7 @@ def run(args, model, rings, mode, seed, previous=None):
         json.dump(scene, f, indent=1)
     with open(os.path.join(out, "log.txt"), "w") as log:
         rc = subprocess.call([args.bendlab, "run", path, "--out", out], stdout=log, stderr=subprocess.STDOUT)
-    start = (f"mode {mode}" if mode else f"seed {seed}") + (f" from r{previous.split('_r')[-1].split('_')[0]}" if previous else "")
+    start = (f"mode {mode}" if mode else f"seed {seed}") + (f" from r{previous_rings}" if previous else "")
     try:
         with open(os.path.join(out, "result.json")) as f:
             r = json.load(f)
@@ -105,9 +105,10 @@ def main():
         starts = [(mode, 1) for mode in args.modes] + [(0, seed) for seed in args.seeds]
         if args.nested:
             for mode, seed in starts:
-                previous = None
+                previous, previous_rings = None, None
                 for rings in sorted(args.rings):
-                    row, previous = run(args, model, rings, mode, seed, previous)
+                    row, previous = run(args, model, rings, mode, seed, previous, previous_rings)
+                    previous_rings = rings
                     print(row, flush=True)
                     if previous is None:
                         break  # a failed run leaves nothing to continue from
