@@ -12,6 +12,16 @@ namespace bendlab::app {
 
 namespace {
 extern "C" void request_stop(int) { scene_stop_requested() = true; }
+
+// The files run_scene writes for this scene's `outputs` (obj and vtk can each be switched off).
+std::string written_files(const Scene& scene) {
+  const OutputSpec& o = scene.outputs;
+  std::string files;
+  if (o.obj) files += "rest.obj, final.obj, ";
+  if (o.vtk) files += "final.vtk, ";
+  if (scene.dynamics && o.frames && (o.obj || o.vtk)) files += "frames/, ";
+  return files + "result.json";
+}
 }  // namespace
 
 Command add_run_command(CLI::App& app) {
@@ -33,7 +43,7 @@ Command add_run_command(CLI::App& app) {
             if (result.contains("cusick"))
               std::cout << "Cusick drape coefficient DC = " << result["cusick"]["drape_coefficient"].get<double>()
                         << ", nodes = " << result["cusick"]["nodes"].get<int>() << "\n";
-            std::cout << "wrote " << *out << "/{rest.obj, final.obj, final.vtk, result.json}\n";
+            std::cout << "wrote " << *out << "/{" << written_files(scene) << "}\n";
             return result["usable"].get<bool>() ? 0 : 1;
           }};
 }

@@ -16,3 +16,6 @@ foreach(model BHW94 EWS96 EB00 CK02)
   bendlab_cli_test(energy_grid_model_${model} 0 "model ${model}: energy [0-9]"
                    energy --model ${model} --rest ${dir}/grid_rest.obj --mesh ${dir}/grid_bent.obj)
 endforeach()
+# The closing line names only the files the scene's `outputs` asked for (here no final.vtk).
+bendlab_cli_test(run_names_written_files 0 "wrote [^\n]*/\\{rest\\.obj, final\\.obj, result\\.json\\}"
+                 run ${dir}/clamped_disk_no_vtk.json --out ${out}/no_vtk)
