@@ -28,6 +28,19 @@ bool scanline_interval(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const
 }
 }  // namespace
 
+int outer_boundary_loop(const Positions& rest, const std::vector<std::vector<int>>& loops, const Eigen::Vector2d& center) {
+  if (loops.empty()) throw ParameterError("outer_boundary_loop: the mesh has no boundary loop (a closed surface has no rim)");
+  int outer = 0;
+  double outer_distance = -1.0;
+  for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
+    double sum = 0.0;
+    for (int v : loops[l]) sum += (rest.row(v).head<2>().transpose() - center).norm();
+    const double mean = loops[l].empty() ? 0.0 : sum / loops[l].size();
+    if (mean > outer_distance) outer = l, outer_distance = mean;
+  }
+  return outer;
+}
+
 double projected_area(const TriangleMesh& mesh, int num_lines) {
   BENDLAB_REQUIRE(num_lines >= 1, "projected_area: num_lines ", num_lines, " must be >= 1");
   if (mesh.num_faces() == 0) return 0.0;

@@ -27,6 +27,12 @@ double projected_area(const TriangleMesh& mesh, int num_lines = 2000);
 Eigen::VectorXd rim_radius_profile(const Positions& positions, const std::vector<int>& rim_vertices,
                                    const Eigen::Vector2d& center, int num_bins = 360);
 
+/// The specimen's rim among a mesh's boundary loops: the loop whose rest vertices lie farthest from `center` on
+/// average (xy, m). A disk has one loop; an annulus (a specimen meshed without its clamped centre) has two of
+/// equal length, so neither the first nor the longest loop would do. Returns its index in `loops`; throws
+/// ParameterError when `loops` is empty.
+int outer_boundary_loop(const Positions& rest, const std::vector<std::vector<int>>& loops, const Eigen::Vector2d& center);
+
 /// Options of count_nodes.
 struct NodeCountOptions {
   /// Width of the periodic moving average applied to the profile before counting, in degrees. Default 10°:

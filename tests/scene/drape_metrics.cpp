@@ -94,3 +94,32 @@ TEST_CASE("rim_radius_profile and drape_coefficient on the flat specimen", "[sce
   CHECK_THROWS_AS(drape_coefficient(a, a, a), ParameterError);
   CHECK_THROWS_AS(rim_radius_profile(mesh.V, {0, 1}, Eigen::Vector2d::Zero()), ParameterError);
 }
+
+TEST_CASE("outer_boundary_loop: an annulus's rim is its outer loop, in either order", "[scene]") {
+  // Two rings of 12 vertices (r = 0.1 and 0.15 m) joined by a strip of triangles: two boundary loops of equal
+  // length, so only their distance from the centre tells the rim from the inner edge.
+  const int n = 12;
+  TriangleMesh annulus;
+  annulus.V.resize(2 * n, 3);
+  for (int k = 0; k < n; ++k)
+    for (int ring = 0; ring < 2; ++ring) {
+      const double r = ring == 0 ? 0.1 : 0.15, phi = 2 * kPi * k / n;
+      annulus.V.row(ring * n + k) << r * std::cos(phi), r * std::sin(phi), 0.0;
+    }
+  annulus.F.resize(2 * n, 3);
+  for (int k = 0; k < n; ++k) {
+    const int a = k, b = (k + 1) % n, c = n + k, d = n + (k + 1) % n;
+    annulus.F.row(2 * k) << a, b, d;
+    annulus.F.row(2 * k + 1) << a, d, c;
+  }
+  const MeshTopology topology = build_topology(annulus.F, annulus.num_vertices());
+  REQUIRE(topology.boundary_loops.size() == 2);
+  std::vector<std::vector<int>> loops = topology.boundary_loops;
+  for (int order = 0; order < 2; ++order) {
+    const std::vector<int>& rim = loops[outer_boundary_loop(annulus.V, loops, Eigen::Vector2d::Zero())];
+    REQUIRE(rim.size() == static_cast<std::size_t>(n));
+    for (int v : rim) CHECK(v >= n);  // the outer ring's vertices are n … 2n − 1
+    std::swap(loops[0], loops[1]);
+  }
+  CHECK_THROWS_AS(outer_boundary_loop(annulus.V, {}, Eigen::Vector2d::Zero()), ParameterError);
+}
