@@ -292,6 +292,39 @@ TriangleMesh make_disk(double radius, int num_rings, int num_segments0) {
   return mesh;
 }
 
+TriangleMesh make_annulus(double inner_radius, double outer_radius, int num_rings, int num_segments) {
+  constexpr const char* fn = "make_annulus";
+  require_positive_length(fn, "inner_radius", inner_radius);
+  require_positive_length(fn, "outer_radius", outer_radius);
+  if (!(outer_radius > inner_radius))
+    throw ParameterError(detail::concat(fn, ": outer_radius = ", outer_radius, " m must exceed inner_radius = ",
+                                        inner_radius, " m"));
+  require_at_least(fn, "num_rings", num_rings, 1);
+  require_at_least(fn, "num_segments", num_segments, 3);
+  require_int_count(fn, "vertices", (num_rings + 1.0) * num_segments);
+  require_int_count(fn, "faces", 2.0 * num_rings * num_segments);
+
+  TriangleMesh mesh;
+  mesh.V.resize((num_rings + 1) * num_segments, 3);
+  for (int j = 0; j <= num_rings; ++j) {
+    const double r = j == num_rings ? outer_radius : inner_radius + (outer_radius - inner_radius) * j / num_rings;
+    for (int i = 0; i < num_segments; ++i) {
+      const double theta = kTwoPi * i / num_segments;
+      mesh.V.row(j * num_segments + i) << r * std::cos(theta), r * std::sin(theta), 0.0;
+    }
+  }
+  mesh.F.resize(2 * num_rings * num_segments, 3);
+  int f = 0;
+  for (int j = 0; j < num_rings; ++j)
+    for (int i = 0; i < num_segments; ++i) {
+      const int a = j * num_segments + i, b = j * num_segments + (i + 1) % num_segments;
+      const int c = a + num_segments, d = b + num_segments;  // (j+1, i), (j+1, i+1)
+      set_face(mesh.F, f++, a, d, b);
+      set_face(mesh.F, f++, a, c, d);
+    }
+  return mesh;
+}
+
 TriangleMesh grade_disk_radially(const TriangleMesh& disk, double focus_radius, double exponent) {
   constexpr const char* fn = "grade_disk_radially";
   if (disk.num_vertices() == 0 || (disk.V.col(2).array() != 0.0).any())

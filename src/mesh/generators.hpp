@@ -103,6 +103,22 @@ TriangleMesh make_equilateral_sheet(double width, double height, double edge_len
 /// \param num_segments0  vertices on the innermost ring, >= 3
 TriangleMesh make_disk(double radius, int num_rings, int num_segments0 = 6);
 
+/// A flat annulus in the z = 0 plane: a polar lattice of num_rings + 1 rings of num_segments vertices each.
+///
+/// Vertex j·num_segments + i is at radius r_j = inner_radius + j·(outer_radius − inner_radius)/num_rings and
+/// angle 2π·i/num_segments (j = 0..num_rings, counter-clockwise from +x); every cell (j, i)–(j+1, i+1) is split
+/// along that same diagonal, counter-clockwise (normals +z). Unlike `make_disk`, whose rings grow by a sector's
+/// worth of vertices each and so mix triangle shapes, every cell is the same up to the smooth polar map: locally
+/// a translation-invariant lattice, on which KL-midedge is consistent (docs/models.md). For a specimen whose
+/// centre is held anyway (the Cusick drape): only the free part and the clamp's rings are meshed. Two boundary
+/// loops of num_segments vertices (inner and outer); #V = (num_rings + 1)·num_segments, #F = 2·num_rings·num_segments.
+///
+/// \param inner_radius  metres, finite and > 0
+/// \param outer_radius  metres, finite and > inner_radius
+/// \param num_rings     radial cells, >= 1
+/// \param num_segments  vertices per ring, >= 3
+TriangleMesh make_annulus(double inner_radius, double outer_radius, int num_rings, int num_segments);
+
 /// The radial grading of a disk mesh towards the circle of radius `focus_radius`: every vertex at distance r from
 /// the origin (in the plane, R = the largest r) moves radially to R·g(r/R) with, for s0 = focus_radius/R and
 /// exponent p,
@@ -112,7 +128,7 @@ TriangleMesh make_disk(double radius, int num_rings, int num_segments0 = 6);
 /// next to it shrinks like h^p for a uniform spacing h) and spread out elsewhere (by up to p at the centre and
 /// rim). For a boundary layer along a circle — a clamped edge — at the cost of anisotropic triangles there.
 ///
-/// \param disk          a mesh in the z = 0 plane centred at the origin (e.g. `make_disk`), not modified
+/// \param disk          a mesh in the z = 0 plane centred at the origin (`make_disk`, `make_annulus`), not modified
 /// \param focus_radius  metres, in (0, R)
 /// \param exponent      p, finite and >= 1 (1: no change)
 TriangleMesh grade_disk_radially(const TriangleMesh& disk, double focus_radius, double exponent);

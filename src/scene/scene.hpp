@@ -21,14 +21,15 @@ namespace bendlab {
 
 /// The rest mesh: a generator with its parameters, or an OBJ file.
 struct MeshSpec {
-  enum class Kind { Disk, Rectangle, Equilateral, Obj };
+  enum class Kind { Disk, Annulus, Rectangle, Equilateral, Obj };
   Kind kind = Kind::Disk;
-  double radius = 0.15;  ///< disk: m
-  int rings = 15;        ///< disk: rings of vertices (ring k at radius k·radius/rings)
-  int segments = 6;      ///< disk: vertices on the innermost ring (6: near-equilateral)
-  /// disk: rings crowded towards the circle of this radius (m) by `grade_disk_radially`; 0: uniform rings
+  double radius = 0.15;        ///< disk, annulus: the outer radius, m
+  double inner_radius = 0.08;  ///< annulus: m
+  int rings = 15;              ///< disk: rings of vertices (ring k at radius k·radius/rings); annulus: radial cells
+  int segments = 6;            ///< disk: vertices on the innermost ring (6: near-equilateral); annulus: on every ring
+  /// disk, annulus: rings crowded towards the circle of this radius (m) by `grade_disk_radially`; 0: uniform rings
   double grading_radius = 0.0;
-  double grading_exponent = 1.0;  ///< disk: the grading's exponent p >= 1 (1: uniform)
+  double grading_exponent = 1.0;  ///< disk, annulus: the grading's exponent p >= 1 (1: uniform)
   double width = 0.5, height = 0.5;  ///< rectangle, equilateral: m
   int nx = 20, ny = 20;              ///< rectangle: cells
   TriangulationPattern pattern = TriangulationPattern::Regular;  ///< rectangle

@@ -110,6 +110,10 @@ TriangleMesh make_scene_mesh(const MeshSpec& s, std::optional<QuadGrid>* grid) {
       mesh = make_disk(s.radius, s.rings, s.segments);
       if (s.grading_radius > 0.0) mesh = grade_disk_radially(mesh, s.grading_radius, s.grading_exponent);
       break;
+    case MeshSpec::Kind::Annulus:
+      mesh = make_annulus(s.inner_radius, s.radius, s.rings, s.segments);
+      if (s.grading_radius > 0.0) mesh = grade_disk_radially(mesh, s.grading_radius, s.grading_exponent);
+      break;
     case MeshSpec::Kind::Rectangle:
       mesh = make_rectangle(s.width, s.height, s.nx, s.ny, s.pattern);
       if (grid) *grid = quad_grid_view(s.nx, s.ny);

@@ -49,12 +49,18 @@ void read_material(JsonObject j, Material& m) {
 
 MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
   MeshSpec s;
-  const std::string generator = j.string("generator", std::nullopt, {"disk", "rectangle", "equilateral", "obj"});
-  if (generator == "disk") {
-    s.kind = MeshSpec::Kind::Disk;
+  const std::string generator = j.string("generator", std::nullopt, {"disk", "annulus", "rectangle", "equilateral", "obj"});
+  if (generator == "disk" || generator == "annulus") {
+    s.kind = generator == "disk" ? MeshSpec::Kind::Disk : MeshSpec::Kind::Annulus;
     s.radius = j.number("radius", s.radius, 0.0, kInf, true);
-    s.rings = j.integer("rings", s.rings, 1, 2000);
-    s.segments = j.integer("segments", s.segments, 3, 64);
+    if (s.kind == MeshSpec::Kind::Annulus) {
+      s.inner_radius = j.number("inner_radius", std::nullopt, 0.0, s.radius, true, true);
+      s.rings = j.integer("rings", s.rings, 1, 100000);
+      s.segments = j.integer("segments", 96, 3, 1000000);
+    } else {
+      s.rings = j.integer("rings", s.rings, 1, 2000);
+      s.segments = j.integer("segments", s.segments, 3, 64);
+    }
     if (auto g = j.object("grading")) {
       s.grading_radius = g->number("radius", std::nullopt, 0.0, s.radius, true, true);
       s.grading_exponent = g->number("exponent", std::nullopt, 1.0, 100.0);
@@ -233,6 +239,7 @@ OutputSpec read_outputs(JsonObject j) {
 double generated_vertex_bound(const MeshSpec& s) {
   switch (s.kind) {
     case MeshSpec::Kind::Disk: return 1.0 + s.segments * (s.rings * (s.rings + 1.0)) / 2.0;
+    case MeshSpec::Kind::Annulus: return (s.rings + 1.0) * s.segments;
     case MeshSpec::Kind::Rectangle:
       return (s.nx + 1.0) * (s.ny + 1.0) + (s.pattern == TriangulationPattern::CrissCross ? double(s.nx) * s.ny : 0.0);
     case MeshSpec::Kind::Equilateral:
@@ -248,7 +255,7 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
   scene.name = root.string("name", "scene");
   scene.description = root.string("description", "");
   auto mesh = root.object("mesh");
-  if (!mesh) root.fail("mesh", "missing (an object with a \"generator\": disk, rectangle, equilateral or obj)");
+  if (!mesh) root.fail("mesh", "missing (an object with a \"generator\": disk, annulus, rectangle, equilateral or obj)");
   scene.mesh = read_mesh(*mesh, base_directory);
   if (auto m = root.object("material")) read_material(*m, scene.material);
   scene.energies = read_energies(root, scene.material);

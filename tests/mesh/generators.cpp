@@ -410,3 +410,38 @@ TEST_CASE("make_torus: outward, volume converges to 2 pi^2 R r^2", "[mesh]") {
   REQUIRE_THROWS_WITH(make_torus(0.3, 0.5, 8, 8), Contains("major_radius") && Contains("minor_radius"));
   REQUIRE_THROWS_WITH(make_torus(1.0, 0.5, 8, 2), Contains("n_minor"));
 }
+
+TEST_CASE("make_annulus: counts, rings on their circles, area, one diagonal everywhere, two loops", "[mesh]") {
+  const double r0 = 0.085, R = 0.15;
+  for (const auto& [rings, segments] : {std::pair{1, 3}, std::pair{4, 16}, std::pair{13, 40}}) {
+    const TriangleMesh m = make_annulus(r0, R, rings, segments);
+    REQUIRE(m.num_vertices() == (rings + 1) * segments);
+    REQUIRE(m.num_faces() == 2 * rings * segments);
+    REQUIRE_NOTHROW(validate_mesh(m));
+    require_flat_and_up(m);
+    REQUIRE(test::euler_characteristic(m) == 0);
+    const MeshTopology topology = build_topology(m.F, m.num_vertices());
+    REQUIRE(topology.boundary_loops.size() == 2);
+    for (int j = 0; j <= rings; ++j)
+      for (int i = 0; i < segments; ++i)
+        REQUIRE(m.V.row(j * segments + i).norm() == Approx(r0 + (R - r0) * j / rings).epsilon(1e-14));
+    // The flat mesh is the outer n-gon minus the inner one, exactly.
+    const double ngon = 0.5 * segments * std::sin(2 * std::numbers::pi / segments);
+    REQUIRE(test::total_area(m) == Approx(ngon * (R * R - r0 * r0)).epsilon(1e-12));
+    // Every cell (j, i)–(j+1, i+1) is cut along the same diagonal: the lattice is the same everywhere.
+    for (int j = 0; j < rings; ++j)
+      for (int i = 0; i < segments; ++i) {
+        const int a = j * segments + i, d = (j + 1) * segments + (i + 1) % segments;
+        REQUIRE(has_edge(m.F, a, d));
+        REQUIRE_FALSE(has_edge(m.F, a + segments, j * segments + (i + 1) % segments));
+      }
+  }
+  // grade_disk_radially crowds an annulus's rings towards a circle as it does a disk's (the Cusick mesh).
+  const TriangleMesh graded = grade_disk_radially(make_annulus(0.08, R, 7, 24), 0.09, 2.0);
+  REQUIRE_NOTHROW(validate_mesh(graded));
+  CHECK(graded.V.row(24).norm() == Approx(0.09).margin(1e-15));  // ring 1 lies on the focus circle and stays
+  REQUIRE_THROWS_WITH(make_annulus(0.2, 0.1, 3, 8), Contains("outer_radius") && Contains("inner_radius"));
+  REQUIRE_THROWS_WITH(make_annulus(0.0, 0.1, 3, 8), Contains("inner_radius"));
+  REQUIRE_THROWS_WITH(make_annulus(0.05, 0.1, 0, 8), Contains("num_rings"));
+  REQUIRE_THROWS_WITH(make_annulus(0.05, 0.1, 3, 2), Contains("num_segments") && Contains(">= 3"));
+}
