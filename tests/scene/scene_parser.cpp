@@ -20,6 +20,16 @@ std::string scene_with(const std::string& extra, const std::string& energies = R
   return R"({"mesh": {"generator": "rectangle", "width": 0.1, "height": 0.1, "nx": 2, "ny": 2},
              "energies": )" + energies + (extra.empty() ? "" : ", " + extra) + "}";
 }
+
+// The parser's message for a bad scene text ("no error" when it parses).
+std::string error_of(const std::string& text) {
+  try {
+    parse_scene_text(text);
+  } catch (const ParameterError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
 }  // namespace
 
 TEST_CASE("Scene parser: a minimal scene gets the documented defaults", "[scene]") {
@@ -47,14 +57,6 @@ TEST_CASE("Scene parser: per-term material and the KES bending-rigidity unit", "
 }
 
 TEST_CASE("Scene parser: errors name the field path, the bad value and the valid choices", "[scene]") {
-  auto error_of = [](const std::string& text) {
-    try {
-      parse_scene_text(text);
-    } catch (const ParameterError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   CHECK_THAT(error_of(scene_with("", R"([{"model": "stvk"}, {"model": "XX"}])")),
              Contains("energies[1].model") && Contains("\"XX\"") && Contains("GH+03"));
   CHECK_THAT(error_of(scene_with("", R"([{"model": "gravity"}])")), Contains("energies[0].model") && Contains("loads"));
@@ -206,4 +208,29 @@ TEST_CASE("register_model: a user's model is valid in scenes - a taken id or an 
   copy.id = "TEST-EMPTY";
   copy.make = nullptr;
   CHECK_THROWS_AS(register_model(copy), ParameterError);
+}
+
+TEST_CASE("Scene parser: the annulus generator, its grading and its errors", "[scene]") {
+  // 4 radial cells from 8 to 16 cm (2 cm each), 24 vertices per ring; clamping r <= 10 cm holds rings 0 and 1.
+  const Scene s = parse_scene_text(R"({"mesh": {"generator": "annulus", "inner_radius": 0.08, "radius": 0.16,
+      "rings": 4, "segments": 24, "grading": {"radius": 0.1, "exponent": 2}},
+      "energies": [{"model": "stvk"}, {"model": "KL-midedge"}],
+      "constraints": {"clamp_disks": [{"center": [0, 0], "radius": 0.1}]}})");
+  CHECK(s.mesh.kind == MeshSpec::Kind::Annulus);
+  const auto b = build_scene(s);
+  REQUIRE(b->rest.num_vertices() == 5 * 24);
+  REQUIRE(b->rest.num_faces() == 2 * 4 * 24);
+  CHECK(b->fixed_vertices.size() == 2 * 24);
+  // The grading keeps the ring on its focus circle and moves ring 2 (12 cm, s = 0.75 of the 16 cm radius, focus
+  // s0 = 0.625) to 16 cm·(s0 + (1 − s0)·((0.75 − s0)/(1 − s0))²) = 0.10666… m.
+  CHECK(b->rest.V.row(24).norm() == Approx(0.1).margin(1e-15));
+  CHECK(b->rest.V.row(48).norm() == Approx(0.16 * (0.625 + 0.375 * std::pow(0.125 / 0.375, 2))).margin(1e-15));
+  CHECK_THAT(error_of(R"({"mesh": {"generator": "annulus", "radius": 0.1}, "energies": [{"model": "stvk"}]})"),
+             Contains("mesh.inner_radius"));
+  CHECK_THAT(error_of(R"({"mesh": {"generator": "annulus", "inner_radius": 0.2, "radius": 0.1},
+                          "energies": [{"model": "stvk"}]})"),
+             Contains("mesh.inner_radius") && Contains("0.2"));
+  CHECK_THAT(error_of(R"({"mesh": {"generator": "annulus", "inner_radius": 0.05, "segments": 2},
+                          "energies": [{"model": "stvk"}]})"),
+             Contains("mesh.segments") && Contains("[3, 1000000]"));
 }
