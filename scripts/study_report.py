@@ -121,10 +121,10 @@ def problem_section(problem, runs, png):
     if problem["name"] == "cusick":
         notes = {r["note"].split("; reference", 1)[1] for r in runs if not r["skipped"] and "; reference" in r["note"]}
         out += ["DC and node count per run (the reference and its spread: reference" + "".join(sorted(notes)) + "):",
-                "", "| model | rings | DC | nodes | converged |", "|---|---|---|---|---|"]
+                "", "| model | mesh | n | DC | nodes | converged |", "|---|---|---|---|---|---|"]
         for r in runs:
             if not r["skipped"]:
-                out.append(f"| {r['model']} | {r['resolution']} | {fmt(r['quantity'], 4)} | "
+                out.append(f"| {r['model']} | {r['pattern']} | {r['resolution']} | {fmt(r['quantity'], 4)} | "
                            f"{r['note'].split(';')[0].replace('nodes = ', '')} | {'yes' if r['converged'] else 'no'} |")
         out.append("")
     return out

@@ -22,13 +22,16 @@ std::string safe(std::string id) {
 }  // namespace
 
 const CusickReference& cusick_reference() {
-  // Measured (docs/scenes.md, "Drape convergence": scripts/cusick_convergence.py on the default scene, i.e.
-  // KL-midedge + stvk on the 8-fold disk graded towards the support edge with p = 2, cos(8φ) start, 20 load
-  // steps): DC 0.4052, 0.4500, 0.4585, 0.4771 at 20/30/40/50 rings. KL-midedge because it is the most accurate
-  // bending model that runs on the disk mesh with no calibration constant (docs/models.md; GH+03 depends on the
-  // triangulation). The sequence still rises (by 0.045, 0.009, 0.019), so it is not converged and no order can be
-  // fitted: the stated error is the last change, an estimate, not a bound.
-  static const CusickReference reference{"KL-midedge", 50, 8, 0.4771, 0.019};
+  // Measured (docs/scenes.md, "Drape convergence": scripts/cusick_convergence.py --annulus … --extrapolate):
+  // KL-midedge + stvk on the polar-lattice annulus graded towards the support edge (p = 2), every mesh started
+  // from the 60-ring disk's 8-node drape: DC 0.4766, 0.4983, 0.5041, 0.5065, 0.5079, 0.5087, 0.5092 at
+  // 16/24/32/40/48/56/64 radial cells outside the support (observed order 1.55 through the last three). KL-midedge because it has no calibration constant and is consistent on a
+  // lattice (docs/models.md) — on the disk's mixed triangle shapes it is not, and its DC there creeps (0.50 at 80
+  // rings). The value is the Richardson extrapolation through the three finest meshes with their observed order,
+  // the error Roache's grid convergence index of the finest (safety factor 1.25): a convergence-based band.
+  static const CusickReference reference{
+      "KL-midedge", "polar-lattice annulus graded towards the support edge (p = 2), 20 vertices per ring and cell",
+      64, 8, 0.5116, 0.0030};
   return reference;
 }
 
@@ -49,12 +52,12 @@ std::string CusickProblem::reference_source() const {
   const CusickReference& ref = cusick_reference();
   char text[800];
   std::snprintf(text, sizeof text,
-                "DC = %.4f +- %.3f of %s + stvk at %d rings on its %d-node drape (the default scene's protocol: "
-                "8-fold disk graded towards the support edge, perturbation_mode %d, 20 load steps), measured in "
-                "docs/scenes.md (Drape convergence); +- is the DC change of the last refinement step (an estimate: "
-                "the sequence is not converged). A run that falls into another node count (see its note) is "
-                "another drape",
-                ref.drape_coefficient, ref.discretisation_error, ref.model.c_str(), ref.rings, ref.nodes, ref.nodes);
+                "DC = %.4f +- %.4f of %s + stvk on its %d-node drape: Richardson extrapolation (observed order) of a "
+                "refinement sequence up to %d radial cells on the %s; +- is Roache's grid convergence index of the "
+                "finest mesh (docs/scenes.md, Drape convergence). A run that falls into another node count (see its "
+                "note) is another drape",
+                ref.drape_coefficient, ref.discretisation_error, ref.model.c_str(), ref.nodes, ref.finest_cells,
+                ref.mesh.c_str());
   return text;
 }
 
@@ -67,7 +70,7 @@ std::vector<int> CusickProblem::resolutions(bool quick) const {
   return {10, 15, 20, 30};
 }
 
-std::vector<std::string> CusickProblem::patterns(const ModelInfo& model) const { return {"disk"}; }
+std::vector<std::string> CusickProblem::patterns(const ModelInfo& model) const { return {"disk", "annulus"}; }
 
 std::optional<std::string> CusickProblem::skip_reason(const ModelInfo& model) const {
   if (auto reason = non_bending_reason(model)) return reason;
@@ -78,6 +81,15 @@ std::optional<std::string> CusickProblem::skip_reason(const ModelInfo& model) co
 StudyRun CusickProblem::run(const ModelInfo& model, const std::string& pattern, int resolution) const {
   Scene scene = read_scene(scene_path_);
   scene.mesh.rings = resolution;
+  if (pattern == "annulus") {
+    // The disk's radial spacing (0.4·n cells between the 9 cm support edge and the 15 cm rim, one more inside for
+    // the clamp's second row) and its rim ring's vertex count (8·n), on a polar lattice; the scene's grading.
+    const int cells = 2 * resolution / 5;
+    scene.mesh.kind = MeshSpec::Kind::Annulus;
+    scene.mesh.inner_radius = 0.09 - 0.06 / cells;
+    scene.mesh.rings = cells + 1;
+    scene.mesh.segments = 8 * resolution;
+  }
   bool replaced = false;
   for (EnergySpec& e : scene.energies)
     if (find_model(e.model).kind == ModelKind::Bending) {
@@ -93,7 +105,7 @@ StudyRun CusickProblem::run(const ModelInfo& model, const std::string& pattern, 
   scene.static_solve->stability = false;  // not part of the time to the solution
   scene.static_solve->solver.max_iterations = 1000;
   scene.outputs.obj = scene.outputs.vtk = false;
-  const std::string dir = out_directory_ + "/" + safe(model.id) + "_" + std::to_string(resolution);
+  const std::string dir = out_directory_ + "/" + safe(model.id) + "_" + pattern + "_" + std::to_string(resolution);
   std::filesystem::create_directories(dir);
   std::ofstream log(dir + "/log.txt");
 
@@ -124,8 +136,8 @@ StudyRun CusickProblem::run(const ModelInfo& model, const std::string& pattern, 
 void CusickProblem::finish(std::vector<StudyRun>& runs) const {
   const CusickReference& ref = cusick_reference();
   char text[160];
-  std::snprintf(text, sizeof text, "; reference %s %d rings %d nodes DC = %.4f +- %.3f", ref.model.c_str(), ref.rings,
-                ref.nodes, ref.drape_coefficient, ref.discretisation_error);
+  std::snprintf(text, sizeof text, "; reference %s annulus %d nodes DC = %.4f +- %.4f", ref.model.c_str(), ref.nodes,
+                ref.drape_coefficient, ref.discretisation_error);
   for (StudyRun& r : runs) {
     if (r.skipped) continue;
     r.reference = ref.drape_coefficient;

@@ -206,10 +206,13 @@ StudyResult run_study(const StudyOptions& options) {
           }
           ++result.runs;
           if (options.log) {
+            // A problem whose reference comes after its runs (finish(): the Cusick drape) has no error yet: the
+            // line shows the measured value instead.
+            const bool has_error = std::isfinite(r.error) || !std::isfinite(r.quantity);
             char line[256];
-            std::snprintf(line, sizeof line, "%-10s %-8s %-20s n=%-4d dofs=%-6d %-4s %8.3f s  error %.3e", 
+            std::snprintf(line, sizeof line, "%-10s %-8s %-20s n=%-4d dofs=%-6d %-4s %8.3f s  %s %.4g",
                           problem->name().c_str(), r.model.c_str(), r.pattern.c_str(), n, r.dofs,
-                          r.converged ? "ok" : "FAIL", r.seconds, r.error);
+                          r.converged ? "ok" : "FAIL", r.seconds, has_error ? "error" : "value", has_error ? r.error : r.quantity);
             *options.log << line << (r.converged ? "" : "  (" + r.note + ")") << std::endl;
           }
           runs.push_back(std::move(r));
