@@ -138,8 +138,8 @@ int count_nodes(const Eigen::VectorXd& profile, const NodeCountOptions& o) {
 }
 
 double drape_coefficient(double shadow_area, double disk_area, double specimen_area) {
-  if (!(disk_area > 0.0 && specimen_area > disk_area))
-    throw ParameterError(detail::concat("drape_coefficient: needs A_specimen > A_disk > 0, got A_disk = ", disk_area,
+  if (!(disk_area >= 0.0 && specimen_area > disk_area))
+    throw ParameterError(detail::concat("drape_coefficient: needs A_specimen > A_disk >= 0, got A_disk = ", disk_area,
                                         " m^2, A_specimen = ", specimen_area, " m^2"));
   return (shadow_area - disk_area) / (specimen_area - disk_area);
 }

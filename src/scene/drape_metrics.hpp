@@ -52,7 +52,9 @@ int count_nodes(const Eigen::VectorXd& profile, const NodeCountOptions& options 
 
 /// Cusick drape coefficient DC = (A_shadow − A_disk)/(A_specimen − A_disk) (BS 5058 / ISO 9073-9): 1 for a sheet
 /// that stays flat, 0 for one that hangs straight down from the support disk. Areas in m²; throws
-/// ParameterError unless A_specimen > A_disk > 0.
+/// ParameterError unless A_specimen > A_disk >= 0. A specimen meshed without its held centre (an annulus) passes
+/// the areas without the hole — every area loses the same hole, so DC is unchanged — and A_disk is then the
+/// held part of the annulus, 0 when no whole face lies inside the support.
 double drape_coefficient(double shadow_area, double disk_area, double specimen_area);
 
 }  // namespace bendlab

@@ -103,6 +103,17 @@ Positions transferred_start(const InitialStateSpec& init, const TriangleMesh& re
 }
 }  // namespace
 
+void mesh_specimen_as_annulus(MeshSpec& mesh, double support_radius, int cells, int segments) {
+  if (!(support_radius > 0.0 && support_radius < mesh.radius) || cells < 1 || segments < 3)
+    throw ParameterError(detail::concat("mesh_specimen_as_annulus: needs 0 < support_radius < radius (got ",
+                                        support_radius, " and ", mesh.radius, " m), cells >= 1 (got ", cells,
+                                        "), segments >= 3 (got ", segments, ")"));
+  mesh.kind = MeshSpec::Kind::Annulus;
+  mesh.inner_radius = support_radius - (mesh.radius - support_radius) / cells;
+  mesh.rings = cells + 1;
+  mesh.segments = segments;
+}
+
 TriangleMesh make_scene_mesh(const MeshSpec& s, std::optional<QuadGrid>* grid) {
   TriangleMesh mesh;
   switch (s.kind) {

@@ -38,6 +38,13 @@ struct BuiltScene {
   double build_seconds = 0.0;
 };
 
+/// The Cusick specimen of `mesh` (its `radius`, its `grading`) meshed instead as the polar-lattice annulus of
+/// docs/scenes.md ("Drape convergence"): `cells` radial cells of the `annulus` generator from the support edge
+/// (radius `support_radius`, m) to the rim, one more inside the edge for the clamp's second row, `segments`
+/// vertices per ring. Sets kind, inner_radius, rings and segments. Throws ParameterError unless
+/// 0 < support_radius < radius, cells >= 1 and segments >= 3.
+void mesh_specimen_as_annulus(MeshSpec& mesh, double support_radius, int cells, int segments);
+
 /// The rest mesh of a MeshSpec (validated; MeshError/FileError with the reason).
 TriangleMesh make_scene_mesh(const MeshSpec& spec, std::optional<QuadGrid>* grid = nullptr);
 

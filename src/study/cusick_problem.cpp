@@ -8,6 +8,7 @@
 
 #include <bendlab/common/error.hpp>
 #include <bendlab/energies/calibration.hpp>
+#include <bendlab/scene/scene_builder.hpp>
 #include <bendlab/scene/scene_parser.hpp>
 #include <bendlab/scene/scene_runner.hpp>
 
@@ -25,12 +26,12 @@ const CusickReference& cusick_reference() {
   // Measured (docs/scenes.md, "Drape convergence": scripts/cusick_convergence.py --annulus … --extrapolate):
   // KL-midedge + stvk on the polar-lattice annulus graded towards the support edge (p = 2), every mesh started
   // from the 60-ring disk's 8-node drape: DC 0.4766, 0.4983, 0.5041, 0.5065, 0.5079, 0.5087, 0.5092 at
-  // 16/24/32/40/48/56/64 radial cells outside the support (observed order 1.55 through the last three). KL-midedge because it has no calibration constant and is consistent on a
-  // lattice (docs/models.md) — on the disk's mixed triangle shapes it is not, and its DC there creeps (0.50 at 80
+  // 16/24/32/40/48/56/64 radial cells outside the support (observed order 1.55 through the last three).
+  // KL-midedge because it has no calibration constant and is consistent on a lattice (docs/models.md) — on the disk's mixed triangle shapes it is not, and its DC there creeps (0.50 at 80
   // rings). The value is the Richardson extrapolation through the three finest meshes with their observed order,
   // the error Roache's grid convergence index of the finest (safety factor 1.25): a convergence-based band.
   static const CusickReference reference{
-      "KL-midedge", "polar-lattice annulus graded towards the support edge (p = 2), 20 vertices per ring and cell",
+      "KL-midedge", "polar-lattice annulus graded towards the support edge (p = 2), 20 n vertices per ring",
       64, 8, 0.5116, 0.0030};
   return reference;
 }
@@ -81,15 +82,10 @@ std::optional<std::string> CusickProblem::skip_reason(const ModelInfo& model) co
 StudyRun CusickProblem::run(const ModelInfo& model, const std::string& pattern, int resolution) const {
   Scene scene = read_scene(scene_path_);
   scene.mesh.rings = resolution;
-  if (pattern == "annulus") {
-    // The disk's radial spacing (0.4·n cells between the 9 cm support edge and the 15 cm rim, one more inside for
-    // the clamp's second row) and its rim ring's vertex count (8·n), on a polar lattice; the scene's grading.
-    const int cells = 2 * resolution / 5;
-    scene.mesh.kind = MeshSpec::Kind::Annulus;
-    scene.mesh.inner_radius = 0.09 - 0.06 / cells;
-    scene.mesh.rings = cells + 1;
-    scene.mesh.segments = 8 * resolution;
-  }
+  // The annulus with the disk's radial spacing (0.4·n cells between the 9 cm support edge and the 15 cm rim) and
+  // its rim ring's vertex count (8·n).
+  if (pattern == "annulus")
+    mesh_specimen_as_annulus(scene.mesh, scene.outputs.cusick->support_radius, 2 * resolution / 5, 8 * resolution);
   bool replaced = false;
   for (EnergySpec& e : scene.energies)
     if (find_model(e.model).kind == ModelKind::Bending) {

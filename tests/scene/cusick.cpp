@@ -7,6 +7,7 @@
 
 #include <bendlab/mesh/generators.hpp>
 #include <bendlab/mesh/obj_io.hpp>
+#include <bendlab/scene/scene_builder.hpp>
 #include <bendlab/scene/scene_parser.hpp>
 #include <bendlab/scene/scene_runner.hpp>
 
@@ -38,6 +39,16 @@ Scene cusick(int rings, double bending_rigidity, const std::string& backend = "n
   return s;
 }
 
+// The default scene's drape on the polar-lattice annulus (docs/scenes.md, "Drape convergence"): `cells` radial
+// cells from the 9 cm support edge to the rim, one more inside it for the clamp, 20·cells vertices per ring, the
+// scene's grading.
+Scene cusick_annulus(int cells) {
+  Scene s = read_scene(kExamples + "cusick_drape.json");
+  mesh_specimen_as_annulus(s.mesh, 0.09, cells, 20 * cells);
+  s.static_solve->stability = false;
+  return s;
+}
+
 nlohmann::json run(const Scene& s, const std::string& name) {
   std::ostringstream log;
   const nlohmann::json r = run_scene(s, scratch_directory(name), log);
@@ -53,6 +64,7 @@ TEST_CASE("Every example scene parses, and runs at a small size", "[scene][examp
     if (entry.path().extension() != ".json") continue;
     Scene s = read_scene(entry.path().string());
     s.mesh.rings = std::min(s.mesh.rings, 10);
+    if (s.mesh.kind == MeshSpec::Kind::Annulus) s.mesh.segments = std::min(s.mesh.segments, 96);
     s.mesh.nx = std::min(s.mesh.nx, 8), s.mesh.ny = std::min(s.mesh.ny, 8);
     for (int& pin : s.constraints.pins) pin = std::min(pin, 8);  // the corner pins of a 20-cell edge → 8 cells
     if (s.dynamics) s.dynamics->frames = std::min(s.dynamics->frames, 5);
@@ -108,6 +120,39 @@ TEST_CASE("Cusick drape: every back end settles into the same drape from near it
     CHECK(r["cusick"]["drape_coefficient"].get<double>() == Approx(dc).margin(2e-3));
     CHECK(r["cusick"]["nodes"].get<int>() == reference["cusick"]["nodes"].get<int>());
   }
+}
+
+TEST_CASE("Cusick drape: on the polar lattice one drape converges under refinement", "[scene][cusick]") {
+  // docs/scenes.md, "Drape convergence": on the lattice KL-midedge is consistent, and one drape carried to meshes
+  // of 16 … 64 cells converges (observed orders 1.5–2.7) to DC = 0.5116 ± 0.0030, from below. At CI size: the
+  // scene's protocol (cos(8φ) start, 20 load steps) at 8 cells, its drape carried to 12 and 16 cells
+  // (initial_state.transfer, the whole load at once, exact-Hessian Newton: the lattice's soft rotation mode
+  // makes the projected Hessian crawl). Error ~ C·n^−p with p >= 1 makes the second change at most
+  // (12^−p − 16^−p)/(8^−p − 12^−p) <= 1/2 of the first (p = 1: exactly 1/2; p = 2: 0.39). Measured: DC 0.4202,
+  // 0.4726, 0.4837 (ratio 0.21), 8 nodes each, 32 s in all.
+  const std::string source = scratch_directory("annulus_8");
+  std::ostringstream log;
+  const nlohmann::json coarse = run_scene(cusick_annulus(8), source, log);
+  INFO(log.str());
+  REQUIRE(coarse["usable"].get<bool>());
+  std::vector<double> dc{coarse["cusick"]["drape_coefficient"].get<double>()};
+  CHECK(coarse["cusick"]["nodes"].get<int>() == 8);
+  for (int cells : {12, 16}) {
+    Scene s = cusick_annulus(cells);
+    s.initial_state = {};
+    s.initial_state.transfer_rest_obj = source + "/rest.obj";
+    s.initial_state.transfer_positions_obj = source + "/final.obj";
+    s.static_solve->load_steps = 1;
+    s.static_solve->solver.psd = PsdStrategy::DiagonalShift;
+    const nlohmann::json r = run(s, "annulus_" + std::to_string(cells));
+    CHECK(r["cusick"]["nodes"].get<int>() == 8);
+    dc.push_back(r["cusick"]["drape_coefficient"].get<double>());
+  }
+  INFO("DC at 8, 12, 16 cells: " << dc[0] << ", " << dc[1] << ", " << dc[2]);
+  CHECK(dc[0] < dc[1]);
+  CHECK(dc[1] < dc[2]);
+  CHECK(dc[2] < 0.5116 + 0.0030);  // below the converged value, as every measured mesh of the sequence
+  CHECK(dc[2] - dc[1] <= 0.5 * (dc[1] - dc[0]));
 }
 
 TEST_CASE("Scene clamp motion: a strip whose right clamp is lifted bends into a point-symmetric S", "[scene]") {

@@ -92,6 +92,9 @@ TEST_CASE("rim_radius_profile and drape_coefficient on the flat specimen", "[sce
   CHECK(drape_coefficient(a, 0.2 * a, a) == Approx(1.0).epsilon(1e-15));
   CHECK(drape_coefficient(0.2 * a, 0.2 * a, a) == Approx(0.0).margin(1e-15));
   CHECK_THROWS_AS(drape_coefficient(a, a, a), ParameterError);
+  // An annulus specimen with no whole face inside the support: A_disk = 0 is valid, a negative one is not.
+  CHECK(drape_coefficient(0.5 * a, 0.0, a) == Approx(0.5).epsilon(1e-15));
+  CHECK_THROWS_AS(drape_coefficient(a, -1e-9, a), ParameterError);
   CHECK_THROWS_AS(rim_radius_profile(mesh.V, {0, 1}, Eigen::Vector2d::Zero()), ParameterError);
 }
 

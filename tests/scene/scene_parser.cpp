@@ -233,4 +233,14 @@ TEST_CASE("Scene parser: the annulus generator, its grading and its errors", "[s
   CHECK_THAT(error_of(R"({"mesh": {"generator": "annulus", "inner_radius": 0.05, "segments": 2},
                           "energies": [{"model": "stvk"}]})"),
              Contains("mesh.segments") && Contains("[3, 1000000]"));
+  // The Cusick specimen as an annulus: 6 cells of 1 cm from the 9 cm support edge to the 15 cm rim, one inside.
+  MeshSpec specimen;
+  mesh_specimen_as_annulus(specimen, 0.09, 6, 120);
+  CHECK(specimen.kind == MeshSpec::Kind::Annulus);
+  CHECK(specimen.inner_radius == Approx(0.08).margin(1e-15));
+  CHECK(specimen.rings == 7);
+  CHECK(specimen.segments == 120);
+  CHECK(make_scene_mesh(specimen).V.row(120).norm() == Approx(0.09).margin(1e-15));
+  CHECK_THROWS_WITH(mesh_specimen_as_annulus(specimen, 0.2, 6, 120), Contains("support_radius"));
+  CHECK_THROWS_WITH(mesh_specimen_as_annulus(specimen, 0.09, 0, 120), Contains("cells >= 1"));
 }
