@@ -1,4 +1,5 @@
 // The Cusick drape and the example scenes, run end to end at small sizes.
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <variant>
@@ -153,6 +154,57 @@ TEST_CASE("Cusick drape: on the polar lattice one drape converges under refineme
   CHECK(dc[1] < dc[2]);
   CHECK(dc[2] < 0.5116 + 0.0030);  // below the converged value, as every measured mesh of the sequence
   CHECK(dc[2] - dc[1] <= 0.5 * (dc[1] - dc[0]));
+}
+
+TEST_CASE("Annular plate clamped at its inner edge: KL-midedge on the polar lattice converges to Kirchhoff",
+          "[scene][cusick]") {
+  // The Cusick geometry in the linear regime: the annulus 9–15 cm clamped at 9 cm under a tiny uniform load q
+  // (gravity ×1e-6, so w ≈ 0.6 µm ≪ t_eq = 0.25 mm: the membrane's nonlinear stiffening, ∝ (w/t_eq)², is
+  // ~1e-5). Axisymmetric Kirchhoff plate: D∇⁴w = q, w = q r⁴/(64D) + c1 + c2 r² + c3 ln r + c4 r² ln r with
+  // w(a) = w'(a) = 0, M_r(b) ∝ w'' + ν w'/r = 0 and Q_r(b) ∝ (w'' + w'/r)' = 0 (Timoshenko & Woinowsky-Krieger,
+  // Theory of Plates and Shells, §17); solved here for the c's, written independently of the library.
+  const double D = 5.8e-6, nu = 0.3, q = 0.187 * 9.81e-6, a = 0.09, b = 0.15;
+  const auto basis = [](double r) {  // rows: the value and first three r-derivatives of (1, r², ln r, r² ln r)
+    const double l = std::log(r);
+    Eigen::Matrix4d m;
+    m << 1, r * r, l, r * r * l,  //
+        0, 2 * r, 1 / r, 2 * r * l + r,  //
+        0, 2, -1 / (r * r), 2 * l + 3,  //
+        0, 0, 2 / (r * r * r), 2 / r;
+    return m;
+  };
+  const auto particular = [&](double r) -> Eigen::Vector4d {  // the same four of q r⁴/(64 D)
+    return Eigen::Vector4d(r * r * r * r, 4 * r * r * r, 12 * r * r, 24 * r) * (q / (64 * D));
+  };
+  const Eigen::Matrix4d A = basis(a), B = basis(b);
+  const Eigen::Vector4d pa = particular(a), pb = particular(b);
+  Eigen::Matrix4d system;
+  system.row(0) = A.row(0);
+  system.row(1) = A.row(1);
+  system.row(2) = B.row(2) + nu / b * B.row(1);
+  system.row(3) = B.row(3) + B.row(2) / b - B.row(1) / (b * b);
+  const Eigen::Vector4d rhs(-pa[0], -pa[1], -(pb[2] + nu / b * pb[1]), -(pb[3] + pb[2] / b - pb[1] / (b * b)));
+  const Eigen::Vector4d c = system.fullPivLu().solve(rhs);
+  const double w_rim = pb[0] + B.row(0).dot(c);  // 5.616e-7 m
+  REQUIRE(w_rim > 0.0);
+
+  // Uniform rings (no grading): the two-row clamp holds the first free row's slope at half the true clamp's
+  // (docs/models.md, KL-midedge), an O(h) error; so the rim deflection's error must halve with the cells.
+  std::vector<double> error;
+  for (int cells : {8, 16}) {
+    Scene s = cusick_annulus(cells);
+    s.mesh.grading_radius = 0.0;
+    s.loads.gravity = Eigen::Vector3d(0.0, 0.0, -9.81e-6);
+    s.initial_state = {};
+    s.static_solve->load_steps = 1;
+    const nlohmann::json r = run(s, "annular_plate_" + std::to_string(cells));
+    error.push_back(-r["cusick"]["lowest_z_m"].get<double>() / w_rim - 1.0);
+  }
+  INFO("relative error of the rim deflection at 8, 16 cells: " << error[0] << ", " << error[1]);
+  // Measured 0.263 and 0.129 (and 0.064 at 32 cells): ratio 2.04, first order with a small second-order part.
+  CHECK(error[0] > 0.0);  // too compliant, as the half clamp must be
+  CHECK(error[0] / error[1] == Approx(2.0).margin(0.2));
+  CHECK(error[1] < 0.15);
 }
 
 TEST_CASE("Scene clamp motion: a strip whose right clamp is lifted bends into a point-symmetric S", "[scene]") {
