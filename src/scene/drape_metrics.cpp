@@ -28,8 +28,10 @@ bool scanline_interval(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const
 }
 }  // namespace
 
-int outer_boundary_loop(const Positions& rest, const std::vector<std::vector<int>>& loops, const Eigen::Vector2d& center) {
-  if (loops.empty()) throw ParameterError("outer_boundary_loop: the mesh has no boundary loop (a closed surface has no rim)");
+int outer_boundary_loop(const Positions& rest, const std::vector<std::vector<int>>& loops,
+                        const Eigen::Vector2d& center) {
+  if (loops.empty())
+    throw ParameterError("outer_boundary_loop: the mesh has no boundary loop (a closed surface has no rim)");
   int outer = 0;
   double outer_distance = -1.0;
   for (int l = 0; l < static_cast<int>(loops.size()); ++l) {

@@ -31,7 +31,8 @@ Eigen::VectorXd rim_radius_profile(const Positions& positions, const std::vector
 /// average (xy, m). A disk has one loop; an annulus (a specimen meshed without its clamped centre) has two of
 /// equal length, so neither the first nor the longest loop would do. Returns its index in `loops`; throws
 /// ParameterError when `loops` is empty.
-int outer_boundary_loop(const Positions& rest, const std::vector<std::vector<int>>& loops, const Eigen::Vector2d& center);
+int outer_boundary_loop(const Positions& rest, const std::vector<std::vector<int>>& loops,
+                        const Eigen::Vector2d& center);
 
 /// Options of count_nodes.
 struct NodeCountOptions {

@@ -49,7 +49,8 @@ void read_material(JsonObject j, Material& m) {
 
 MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
   MeshSpec s;
-  const std::string generator = j.string("generator", std::nullopt, {"disk", "annulus", "rectangle", "equilateral", "obj"});
+  const std::string generator =
+      j.string("generator", std::nullopt, {"disk", "annulus", "rectangle", "equilateral", "obj"});
   if (generator == "disk" || generator == "annulus") {
     s.kind = generator == "disk" ? MeshSpec::Kind::Disk : MeshSpec::Kind::Annulus;
     s.radius = j.number("radius", s.radius, 0.0, kInf, true);

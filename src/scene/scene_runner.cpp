@@ -113,7 +113,8 @@ nlohmann::json cusick_metrics(const CusickSpec& c, const BuiltScene& b, const Ei
   }
   const double specimen_area = projected_area(b.rest), shadow_area = projected_area(mesh);
   if (b.topology.boundary_loops.empty()) throw ParameterError("outputs.cusick: the mesh has no boundary (rim)");
-  const std::vector<int>& rim = b.topology.boundary_loops[outer_boundary_loop(b.rest.V, b.topology.boundary_loops, c.center)];
+  const auto& loops = b.topology.boundary_loops;
+  const std::vector<int>& rim = loops[outer_boundary_loop(b.rest.V, loops, c.center)];
   const Eigen::VectorXd profile = rim_radius_profile(mesh.V, rim, c.center);
   return {{"drape_coefficient", drape_coefficient(shadow_area, disk_area, specimen_area)},
           {"nodes", count_nodes(profile)},

@@ -27,9 +27,10 @@ const CusickReference& cusick_reference() {
   // KL-midedge + stvk on the polar-lattice annulus graded towards the support edge (p = 2), every mesh started
   // from the 60-ring disk's 8-node drape: DC 0.4766, 0.4983, 0.5041, 0.5065, 0.5079, 0.5087, 0.5092 at
   // 16/24/32/40/48/56/64 radial cells outside the support (observed order 1.55 through the last three).
-  // KL-midedge because it has no calibration constant and is consistent on a lattice (docs/models.md) — on the disk's mixed triangle shapes it is not, and its DC there creeps (0.50 at 80
-  // rings). The value is the Richardson extrapolation through the three finest meshes with their observed order,
-  // the error Roache's grid convergence index of the finest (safety factor 1.25): a convergence-based band.
+  // KL-midedge because it has no calibration constant and is consistent on a lattice (docs/models.md) — on the
+  // disk's mixed triangle shapes it is not, and its DC there creeps (0.50 at 80 rings). The value is the
+  // Richardson extrapolation through the three finest meshes with their observed order, the error Roache's grid
+  // convergence index of the finest (safety factor 1.25): a convergence-based band.
   static const CusickReference reference{
       "KL-midedge", "polar-lattice annulus graded towards the support edge (p = 2), 20 n vertices per ring",
       64, 8, 0.5116, 0.0030};

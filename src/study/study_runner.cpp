@@ -212,7 +212,8 @@ StudyResult run_study(const StudyOptions& options) {
             char line[256];
             std::snprintf(line, sizeof line, "%-10s %-8s %-20s n=%-4d dofs=%-6d %-4s %8.3f s  %s %.4g",
                           problem->name().c_str(), r.model.c_str(), r.pattern.c_str(), n, r.dofs,
-                          r.converged ? "ok" : "FAIL", r.seconds, has_error ? "error" : "value", has_error ? r.error : r.quantity);
+                          r.converged ? "ok" : "FAIL", r.seconds, has_error ? "error" : "value",
+                          has_error ? r.error : r.quantity);
             *options.log << line << (r.converged ? "" : "  (" + r.note + ")") << std::endl;
           }
           runs.push_back(std::move(r));
