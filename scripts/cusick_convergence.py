@@ -39,11 +39,11 @@ def run(args, model, rings, mode, seed, previous=None, previous_rings=None):
     if args.grading is not None:
         scene["mesh"]["grading"] = {"radius": 0.09, "exponent": args.grading}
     if args.annulus:  # `rings` radial cells from the 9 cm edge to the rim, one more inside it for the clamp
-        cell = 0.06 / rings
-        scene["mesh"] = {"generator": "annulus", "inner_radius": 0.09 - cell, "radius": 0.15, "rings": rings + 1,
-                         "segments": args.segments or 20 * rings, "grading": scene["mesh"].get("grading")}
-        if scene["mesh"]["grading"] is None:
-            del scene["mesh"]["grading"]
+        disk = scene["mesh"]
+        scene["mesh"] = {"generator": "annulus", "inner_radius": 0.09 - 0.06 / rings, "radius": 0.15,
+                         "rings": rings + 1, "segments": args.segments or 20 * rings}
+        if "grading" in disk:
+            scene["mesh"]["grading"] = disk["grading"]
     if args.absolute_gradient_tolerance is not None:
         scene["solver"]["absolute_gradient_tolerance"] = args.absolute_gradient_tolerance
     if args.psd is not None:

@@ -118,11 +118,9 @@ TriangleMesh make_scene_mesh(const MeshSpec& s, std::optional<QuadGrid>* grid) {
   TriangleMesh mesh;
   switch (s.kind) {
     case MeshSpec::Kind::Disk:
-      mesh = make_disk(s.radius, s.rings, s.segments);
-      if (s.grading_radius > 0.0) mesh = grade_disk_radially(mesh, s.grading_radius, s.grading_exponent);
-      break;
     case MeshSpec::Kind::Annulus:
-      mesh = make_annulus(s.inner_radius, s.radius, s.rings, s.segments);
+      mesh = s.kind == MeshSpec::Kind::Disk ? make_disk(s.radius, s.rings, s.segments)
+                                            : make_annulus(s.inner_radius, s.radius, s.rings, s.segments);
       if (s.grading_radius > 0.0) mesh = grade_disk_radially(mesh, s.grading_radius, s.grading_exponent);
       break;
     case MeshSpec::Kind::Rectangle:

@@ -93,8 +93,8 @@ struct SolverOptions {
   // ---- Newton only ---------------------------------------------------------------------------------------
   /// Default Hybrid: element projection where the energy is non-convex (robust from flat and buckled states),
   /// the exact Hessian once it is positive definite — measured on the Cusick drape as it was until 2026-12-18
-  /// (docs/solvers.md): 132 iterations instead of 259 at 1261 vertices, the same equilibrium to the last digit of the drape
-  /// coefficient, and a quadratic instead of a linear tail.
+  /// (docs/solvers.md): 132 iterations instead of 259 at 1261 vertices, the same equilibrium to the last digit
+  /// of the drape coefficient, and a quadratic instead of a linear tail.
   PsdStrategy psd = PsdStrategy::Hybrid;
   /// First nonzero μ of the shift τ = μ·mean|diag H_ff| when the factorization fails. Default 1e-8.
   double shift_initial = 1e-8;

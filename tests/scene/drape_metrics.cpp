@@ -99,22 +99,11 @@ TEST_CASE("rim_radius_profile and drape_coefficient on the flat specimen", "[sce
 }
 
 TEST_CASE("outer_boundary_loop: an annulus's rim is its outer loop, in either order", "[scene]") {
-  // Two rings of 12 vertices (r = 0.1 and 0.15 m) joined by a strip of triangles: two boundary loops of equal
-  // length, so only their distance from the centre tells the rim from the inner edge.
+  // Two rings of 12 vertices (r = 0.1 and 0.15 m; make_annulus numbers the outer ring n … 2n − 1) joined by one
+  // strip of triangles: two boundary loops of equal length, so only their distance from the centre tells the rim
+  // from the inner edge.
   const int n = 12;
-  TriangleMesh annulus;
-  annulus.V.resize(2 * n, 3);
-  for (int k = 0; k < n; ++k)
-    for (int ring = 0; ring < 2; ++ring) {
-      const double r = ring == 0 ? 0.1 : 0.15, phi = 2 * kPi * k / n;
-      annulus.V.row(ring * n + k) << r * std::cos(phi), r * std::sin(phi), 0.0;
-    }
-  annulus.F.resize(2 * n, 3);
-  for (int k = 0; k < n; ++k) {
-    const int a = k, b = (k + 1) % n, c = n + k, d = n + (k + 1) % n;
-    annulus.F.row(2 * k) << a, b, d;
-    annulus.F.row(2 * k + 1) << a, d, c;
-  }
+  const TriangleMesh annulus = make_annulus(0.1, 0.15, 1, n);
   const MeshTopology topology = build_topology(annulus.F, annulus.num_vertices());
   REQUIRE(topology.boundary_loops.size() == 2);
   std::vector<std::vector<int>> loops = topology.boundary_loops;
