@@ -3,6 +3,7 @@
 #include <bendlab/common/error.hpp>
 #include <bendlab/energies/calibration.hpp>
 #include <bendlab/energies/registry.hpp>
+#include <bendlab/solvers/edge_unknowns.hpp>
 
 #include "commands.hpp"
 
@@ -38,7 +39,11 @@ Command add_calibrate_command(CLI::App& app) {
             for (int n : o->resolutions)
               if (n < 2 || n > 512)
                 throw ParameterError(detail::concat("calibrate: resolution ", n, " is outside [2, 512]"));
-            std::cout << cylinder_calibration_table(model, o->material.resolve(), o->resolutions);
+            // Director models: their directors minimised on every rolled sheet (all free).
+            std::cout << cylinder_calibration_table(model, o->material.resolve(), o->resolutions,
+                                                    [](const Objective& objective, Eigen::VectorXd& x) {
+                                                      minimise_scalar_unknowns(objective, x);
+                                                    });
             return 0;
           }};
 }

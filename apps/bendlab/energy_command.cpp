@@ -9,6 +9,7 @@
 #include <bendlab/mesh/obj_io.hpp>
 #include <bendlab/mesh/quad_grid_detection.hpp>
 #include <bendlab/mesh/topology.hpp>
+#include <bendlab/solvers/edge_unknowns.hpp>
 
 #include "commands.hpp"
 
@@ -66,17 +67,33 @@ Command add_energy_command(CLI::App& app) {
               }
               return 0;
             }
+            // An OBJ carries positions only: a director model's energy is the minimum over its edge directors at
+            // those positions (all free), and the gradient is that of the positions.
+            const DofLayout& layout = objective.layout();
+            Eigen::VectorXd x = layout.with_zero_scalars(as_dof_vector(deformed.V));
+            std::string directors;
+            if (layout.num_scalars > 0) {
+              const SolverSummary s = minimise_scalar_unknowns(objective, x);
+              if (!s.converged())
+                throw NumericalError(detail::concat("energy: the ", layout.num_scalars, " edge directors of ",
+                                                    model.id, " at the given positions did not converge (",
+                                                    to_string(s.status), ": ", s.message, ")"));
+              directors = detail::concat(layout.num_scalars, " edge directors minimised at the given positions (",
+                                         s.iterations, " Newton iterations)");
+            }
             Eigen::VectorXd g;
-            const double energy = objective.gradient(as_dof_vector(deformed.V), g);
+            const double energy = objective.gradient(x, g);
+            const double gradient_norm = layout.positions(g).norm();
             if (o->json) {
-              std::cout << nlohmann::json{{"model", model.id}, {"energy_J", energy}, {"gradient_norm_J_per_m", g.norm()},
-                                          {"vertices", rest.num_vertices()}, {"faces", rest.num_faces()}}
-                               .dump(2)
-                        << "\n";
+              nlohmann::json out{{"model", model.id}, {"energy_J", energy}, {"gradient_norm_J_per_m", gradient_norm},
+                                 {"vertices", rest.num_vertices()}, {"faces", rest.num_faces()}};
+              if (layout.num_scalars > 0) out["edge_directors"] = directors;
+              std::cout << out.dump(2) << "\n";
             } else {
               std::cout.precision(10);
-              std::cout << "model " << model.id << ": energy " << energy << " J, |gradient| " << g.norm()
+              std::cout << "model " << model.id << ": energy " << energy << " J, |gradient| " << gradient_norm
                         << " J/m (" << rest.num_vertices() << " vertices, " << rest.num_faces() << " faces)\n";
+              if (layout.num_scalars > 0) std::cout << directors << "\n";
             }
             return 0;
           }};

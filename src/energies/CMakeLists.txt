@@ -22,6 +22,9 @@ add_library(bendlab_energies
   bending/mean_curvature.cpp
   bending/umbrella.cpp
   bending/kl_midedge.cpp
+  bending/kl_director.cpp
+  bending/kl_director_tan.cpp
+  bending/kl_director_sin.cpp
   bending/kirchhoff_plate.cpp
   bending/bridson_force.cpp
   membrane/triangle_rest.cpp

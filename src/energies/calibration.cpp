@@ -83,6 +83,9 @@ Positions small_deflection_cylinder(const Positions& flat, double radius, double
 
 bool is_small_deflection_model(const ModelInfo& model) {
   if (model.kind != ModelKind::Bending) return false;
+  // The director shells are rotation-invariant KL shells; their energy at positions alone needs a director
+  // solve, which the probe below cannot do.
+  if (model.edge_unknowns) return false;
   const TriangleMesh sheet = make_rectangle(1.0, 1.0, 4, 4, TriangulationPattern::Regular);
   const QuadGrid grid = quad_grid_view(4, 4);
   const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
@@ -110,13 +113,24 @@ Positions calibration_cylinder(const ModelInfo& model, const Positions& flat, do
 
 CylinderCalibration cylinder_calibration(const ModelInfo& model, const TriangleMesh& flat,
                                          const Material& material, double radius, double bend_direction,
-                                         const QuadGrid* grid) {
+                                         const QuadGrid* grid, const ScalarUnknownSolver& solve_scalars) {
   const double area = face_areas(flat).sum();
   CylinderCalibration c;
   if (model.is_force_model()) {
     // 64 midpoint steps: the quadrature error is ~3e-6 relative (second order: 64 and 128 steps differ by
     // ≤ 8e-6 on the tested sheets, tests/energies/bending/bridson_force.cpp), below the table's 4 digits.
     c.energy = cylinder_rolling_work(model, flat, material, radius, bend_direction, 64);
+  } else if (model.edge_unknowns) {
+    if (!solve_scalars)
+      throw ParameterError(detail::concat("model ", model.id, " has edge directors: its energy on the rolled sheet "
+                                          "needs them solved for; pass a ScalarUnknownSolver "
+                                          "(solvers/edge_unknowns.hpp)"));
+    const MeshTopology topology = build_topology(flat.F, flat.num_vertices());
+    const Objective objective = make_objective(ModelContext{flat, topology, material, grid}, {model.id});
+    Eigen::VectorXd x = objective.layout().with_zero_scalars(
+        as_dof_vector(calibration_cylinder(model, flat.V, radius, bend_direction)));
+    solve_scalars(objective, x);
+    c.energy = objective.value(x);
   } else {
     const MeshTopology topology = build_topology(flat.F, flat.num_vertices());
     const std::unique_ptr<TermBase> term = model.make(ModelContext{flat, topology, material, grid});
@@ -152,7 +166,7 @@ bool needs_quad_grid(const ModelInfo& model) {
 }
 
 std::string cylinder_calibration_table(const ModelInfo& model, const Material& material,
-                                       const std::vector<int>& resolutions) {
+                                       const std::vector<int>& resolutions, const ScalarUnknownSolver& solve_scalars) {
   BENDLAB_REQUIRE(resolutions.size() >= 2 && resolutions.back() == 2 * resolutions[resolutions.size() - 2],
                   "the last two resolutions must double for the extrapolation");
   constexpr double kRadius = 0.5;
@@ -177,7 +191,8 @@ std::string cylinder_calibration_table(const ModelInfo& model, const Material& m
       for (int n : resolutions) {
         const std::optional<QuadGrid> grid = calibration_grid(pattern, n);
         ratios.push_back(cylinder_calibration(model, calibration_sheet(pattern, n), material, kRadius,
-                                              degrees * std::numbers::pi / 180.0, grid ? &*grid : nullptr)
+                                              degrees * std::numbers::pi / 180.0, grid ? &*grid : nullptr,
+                                              solve_scalars)
                              .ratio);
         std::snprintf(cell, sizeof cell, " %.4f |", ratios.back());
         out += cell;

@@ -4,6 +4,7 @@
 /// radius R has Kirchhoff energy (D/2)(1/R²)·Area (../shared/MODELS.md §0.1); the ratio of a model's energy to it
 /// says how well the model's constants are calibrated on that triangulation and bending direction.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,13 +44,20 @@ struct CylinderCalibration {
   double ratio = 0.0;             ///< energy / kirchhoff_energy
 };
 
+/// How a harness of this layer completes a state given by positions with the scalar unknowns (edge directors)
+/// that belong to it: it minimises `objective` over them with the positions of x held, in place. The solvers
+/// layer provides one (solvers/edge_unknowns.hpp, minimise_scalar_unknowns); this layer cannot solve.
+using ScalarUnknownSolver = std::function<void(const Objective& objective, Eigen::VectorXd& x)>;
+
 /// The bending model `model` on the flat mesh `flat`, rolled onto radius R along direction ψ
 /// (calibration_cylinder: the small-deflection cylinder for a small-deflection model). `grid` is the
 /// mesh's quad grid, which the grid (thread) models need (null: none; those models then throw ParameterError).
 /// A force model (no energy) is calibrated by its work instead: `energy` is cylinder_rolling_work with 64 steps.
+/// A model with edge unknowns (the director shells) is evaluated with its directors minimised by
+/// `solve_scalars` (all free, boundary ones included); without one it throws ParameterError.
 CylinderCalibration cylinder_calibration(const ModelInfo& model, const TriangleMesh& flat,
                                          const Material& material, double radius, double bend_direction,
-                                         const QuadGrid* grid = nullptr);
+                                         const QuadGrid* grid = nullptr, const ScalarUnknownSolver& solve_scalars = {});
 
 /// The work W = −∫ f·dx done against a force model's forces f (N) while the flat sheet is rolled isometrically
 /// from flat (curvature 0) to radius R along ψ through the cylinders of curvature t/R, t ∈ [0, 1], by the
@@ -81,6 +89,7 @@ bool needs_quad_grid(const ModelInfo& model);
 /// Rows: for hinge (and other mesh) models every pattern above; for grid models (needs_quad_grid) the
 /// triangulation is irrelevant, so the rows are "quad grid" (the regular rectangle's grid) and "jittered grid".
 std::string cylinder_calibration_table(const ModelInfo& model, const Material& material,
-                                       const std::vector<int>& resolutions);
+                                       const std::vector<int>& resolutions,
+                                       const ScalarUnknownSolver& solve_scalars = {});
 
 }  // namespace bendlab

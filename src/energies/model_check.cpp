@@ -34,15 +34,20 @@ Eigen::VectorXd derivative_check_state(const TriangleMesh& rest, unsigned seed) 
 DerivativeCheckReport check_model_derivatives(const ModelInfo& model, const TriangleMesh& rest,
                                               const Material& material, unsigned seed, const QuadGrid* grid) {
   const MeshTopology topology = build_topology(rest.F, rest.num_vertices());
-  Objective objective(rest.num_vertices());
   const ModelContext context{rest, topology, material, grid};
+  Objective objective(objective_layout(context, {model.id}));
   if (model.is_force_model())  // the energy checks then see an empty energy; the force checks do the work
     objective.add_force_term(model.make_force(context));
   else
     objective.add_term(model.make(context));
   DerivativeCheckOptions options;
   options.seed = seed;
-  return check_derivatives(objective, derivative_check_state(rest, seed), options);
+  // Scalar unknowns (edge directors, rad) at uniform values in [−0.2, 0.2]: generic, well inside tan's pole.
+  Eigen::VectorXd x = objective.layout().with_zero_scalars(derivative_check_state(rest, seed));
+  std::mt19937 rng(seed + 1);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  for (int i = objective.layout().num_position_dofs(); i < x.size(); ++i) x[i] = u(rng);
+  return check_derivatives(objective, x, options);
 }
 
 }  // namespace bendlab

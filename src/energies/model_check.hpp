@@ -21,7 +21,8 @@ QuadGrid derivative_check_grid();
 Eigen::VectorXd derivative_check_state(const TriangleMesh& rest, unsigned seed);
 
 /// Builds the model's term on `rest` (with its quad grid `grid`, or none) with `material` and runs
-/// check_derivatives at derivative_check_state. Grid models throw ParameterError when `grid` is null.
+/// check_derivatives at derivative_check_state, with any scalar unknowns (edge directors) drawn uniformly from
+/// [−0.2, 0.2] rad. Grid models throw ParameterError when `grid` is null.
 DerivativeCheckReport check_model_derivatives(const ModelInfo& model, const TriangleMesh& rest,
                                               const Material& material, unsigned seed,
                                               const QuadGrid* grid = nullptr);

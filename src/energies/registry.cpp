@@ -10,6 +10,7 @@
 #include <bendlab/energies/bending/eischen_bigliani.hpp>
 #include <bendlab/energies/bending/etzmuss.hpp>
 #include <bendlab/energies/bending/kirchhoff_plate.hpp>
+#include <bendlab/energies/bending/kl_director.hpp>
 #include <bendlab/energies/bending/kl_midedge.hpp>
 #include <bendlab/energies/bending/mean_curvature.hpp>
 #include <bendlab/energies/bending/quadratic_bending.hpp>
@@ -61,6 +62,20 @@ std::vector<ModelInfo>& mutable_registry() {
        "D [N m], nu [-]; W = A (D/2)[nu (tr M)^2 + (1-nu) tr M^2], M = I_rest^-1 (II - II_rest); no calibration "
        "constant; boundary directors minimised out (moment-free edges); pair with the stvk membrane",
        make_kl_midedge_term},
+      {"KL-director-tan",
+       "Kirchhoff-Love shell bending, mid-edge normals with one director unknown per edge (tan form)",
+       ModelKind::Bending, "face + 3 neighbouring apexes (6 vertices) + 3 edge directors",
+       "Chen, Sastry, van Rees & Vouga, Physical simulation of environmentally induced thin shell deformation, "
+       "SIGGRAPH 2018",
+       "D [N m], nu [-]; as KL-midedge with c_i = 2 h_i tan(theta_i/2 + s_i phi_e), phi_e [rad] solved for; no "
+       "calibration constant; clamp = boundary directors held at 0, free/simple edge = directors free",
+       [](const ModelContext& c) { return make_kl_director_term(c, DirectorForm::Tan); }, {}, true, true},
+      {"KL-director-sin",
+       "Kirchhoff-Love shell bending, mid-edge normals with one director unknown per edge (sin form)",
+       ModelKind::Bending, "face + 3 neighbouring apexes (6 vertices) + 3 edge directors",
+       "Weischedel, A discrete geometric view on shear-deformable shell models, PhD thesis, Goettingen 2012",
+       "D [N m], nu [-]; as KL-director-tan with sin in place of tan (no fold barrier)",
+       [](const ModelContext& c) { return make_kl_director_term(c, DirectorForm::Sin); }, {}, true, true},
       {"BW98", "Baraff-Witkin bend condition, quadratic in the dihedral angle", ModelKind::Bending,
        "hinge (4 vertices)", "Baraff & Witkin, Large Steps in Cloth Simulation, SIGGRAPH 1998, sec. 4.3",
        "D [N m]; E = k/2 (theta - theta_rest)^2 per hinge, k = 2D/sqrt(3) [J] (exact on equilateral meshes)",
@@ -170,8 +185,15 @@ const ModelInfo& find_model(const std::string& id) {
   throw ParameterError(detail::concat("unknown model id '", id, "'; valid ids: ", valid));
 }
 
+DofLayout objective_layout(const ModelContext& context, const std::vector<std::string>& model_ids) {
+  DofLayout layout{context.rest.num_vertices(), 0};
+  for (const std::string& id : model_ids)
+    if (find_model(id).edge_unknowns) layout = director_layout(context.rest, context.topology);
+  return layout;
+}
+
 Objective make_objective(const ModelContext& context, const std::vector<std::string>& model_ids) {
-  Objective objective(context.rest.num_vertices());
+  Objective objective(objective_layout(context, model_ids));
   for (const std::string& id : model_ids) {
     const ModelInfo& model = find_model(id);
     if (model.is_force_model())

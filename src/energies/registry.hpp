@@ -31,6 +31,13 @@ struct ModelInfo {
   /// Force models only (core/force_term.hpp, e.g. BMF03): the factory of the force term; empty for energies.
   std::function<std::unique_ptr<ForceTermBase>(const ModelContext&)> make_force = {};
   bool is_force_model() const { return static_cast<bool>(make_force); }
+  /// The model's term has one scalar unknown per mesh edge (the director shells): an objective with it needs
+  /// the layout of objective_layout.
+  bool edge_unknowns = false;
+  /// The model can clamp a boundary edge itself — hold its tangent plane with one row of vertices held
+  /// (ModelContext::clamped_edges; the director shells). A model without it can only hold positions on a
+  /// boundary loop (a simple support) and approximate a clamp by holding an area (two rows of vertices).
+  bool boundary_clamp = false;
 };
 
 /// All models, in catalogue order.
@@ -44,7 +51,12 @@ void register_model(ModelInfo model);
 /// The model with this id; throws ParameterError listing the valid ids.
 const ModelInfo& find_model(const std::string& id);
 
-/// The Objective over the context's rest mesh with one term per model id, in order (a force model's as a force
+/// The unknowns of an objective over the context's rest mesh with these models: the vertex positions, and one
+/// scalar per mesh edge when any model has edge unknowns (ModelInfo::edge_unknowns). Throws what find_model
+/// throws.
+DofLayout objective_layout(const ModelContext& context, const std::vector<std::string>& model_ids);
+
+/// The Objective over the context's rest mesh (objective_layout) with one term per model id, in order (a force model's as a force
 /// term, Objective::add_force_term) — e.g. a membrane and a
 /// bending model, {"stvk", "GH+03"}. Throws what find_model and the models' factories throw (ParameterError for
 /// an unknown id or a missing quad grid, MeshError naming the element the rest mesh fails at).

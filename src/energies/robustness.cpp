@@ -65,9 +65,16 @@ HardCaseOutcome guarded(Body body) {
   }
 }
 
-// Energy, gradient and Hessian at x must be finite; with `check`, the derivative check must pass too.
-HardCaseOutcome evaluate(const Objective& objective, const Eigen::VectorXd& x, bool check,
+// The hard cases are states of the positions; a model with scalar unknowns (edge directors) is evaluated with
+// them at their rest value 0 (the bisector of the face normals).
+Eigen::VectorXd with_scalars(const Objective& objective, const Eigen::VectorXd& positions) {
+  return objective.layout().with_zero_scalars(positions);
+}
+
+// Energy, gradient and Hessian at the positions must be finite; with `check`, the derivative check must pass too.
+HardCaseOutcome evaluate(const Objective& objective, const Eigen::VectorXd& positions, bool check,
                          const DerivativeCheckOptions& options = {}) {
+  const Eigen::VectorXd x = with_scalars(objective, positions);
   Eigen::VectorXd g;
   Eigen::SparseMatrix<double> h;
   const double e = objective.hessian(x, g, h);
@@ -136,8 +143,8 @@ HardCaseOutcome fold_through_pi(const ModelInfo& model) {
         return {Kind::Failure, std::string("force magnitude jumps across the fold: ") + buffer};
       return {Kind::Works, buffer};
     }
-    const double before = objective->value(folded(s.rest, kPi - 1e-4));
-    const double after = objective->value(folded(s.rest, -(kPi - 1e-4)));
+    const double before = objective->value(with_scalars(*objective, folded(s.rest, kPi - 1e-4)));
+    const double after = objective->value(with_scalars(*objective, folded(s.rest, -(kPi - 1e-4))));
     char buffer[160];
     std::snprintf(buffer, sizeof buffer, "E(pi - 1e-4) = %.6e J, E(-pi + 1e-4) = %.6e J", before, after);
     // The two states differ by 2e-4 rad of fold; a continuous energy changes by a relative O(1e-4) at most.

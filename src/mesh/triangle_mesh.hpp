@@ -34,4 +34,10 @@ inline Positions as_positions(const Eigen::VectorXd& x) {
   return Eigen::Map<const Positions>(x.data(), x.size() / 3, 3);
 }
 
+/// The first `num_vertices` positions of an unknown vector whose position block comes first (a copy): the
+/// positions of a state that also holds other unknowns (edge directors, energies/core/dof_layout.hpp).
+inline Positions as_positions(const Eigen::VectorXd& x, int num_vertices) {
+  return Eigen::Map<const Positions>(x.data(), num_vertices, 3);
+}
+
 }  // namespace bendlab

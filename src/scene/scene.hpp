@@ -60,6 +60,24 @@ struct ConstraintSpec {
     std::optional<ClampMotion> motion;
   };
   std::vector<Box> clamp_boxes;
+  /// Supports by region (docs/scenes.md, "constraints"): what each holds is physics, not a count of rows.
+  struct Support {
+    enum class Type {
+      Clamp,   ///< position and tangent plane held
+      Simple,  ///< position held, free to rotate (moment free)
+    };
+    enum class Region { Boundary, Circle, Box, Vertices };
+    Type type = Type::Clamp;
+    Region region = Region::Boundary;
+    /// Region::Boundary: the boundary loop — kOuterLoop (farthest from the mesh's centroid), kInnerLoop (the
+    /// other one of exactly two loops) or an index into MeshTopology::boundary_loops.
+    int loop = kOuterLoop;
+    Disk circle;                ///< Region::Circle
+    Eigen::Vector3d min, max;   ///< Region::Box, m
+    std::vector<int> vertices;  ///< Region::Vertices
+    static constexpr int kOuterLoop = -1, kInnerLoop = -2;
+  };
+  std::vector<Support> supports;
 };
 
 /// Dead loads: f, constant in x, ramped together by the load factor of load stepping.

@@ -12,6 +12,8 @@
 #include <bendlab/mesh/face_areas.hpp>
 #include <bendlab/mesh/obj_io.hpp>
 #include <bendlab/mesh/validate.hpp>
+#include <bendlab/scene/drape_metrics.hpp>
+#include <bendlab/solvers/edge_unknowns.hpp>
 #include <bendlab/solvers/time_integrator.hpp>
 
 namespace bendlab {
@@ -57,6 +59,91 @@ std::vector<int> fixed_vertices(const ConstraintSpec& c, const TriangleMesh& res
   std::sort(fixed.begin(), fixed.end());
   fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
   return fixed;
+}
+
+// constraints.supports[k]: the vertices of the region (sorted, unique); throws ParameterError naming the field
+// when the region holds none or names a loop the mesh does not have.
+std::vector<int> support_vertices(const ConstraintSpec::Support& u, std::size_t k, const TriangleMesh& rest,
+                                  const MeshTopology& topology) {
+  using Support = ConstraintSpec::Support;
+  const std::string field = detail::concat("constraints.supports[", k, "]");
+  std::vector<int> held;
+  switch (u.region) {
+    case Support::Region::Boundary: {
+      const auto& loops = topology.boundary_loops;
+      if (loops.empty()) throw ParameterError(field + ".boundary: the mesh has no boundary");
+      int loop = u.loop;
+      if (loop == Support::kOuterLoop || loop == Support::kInnerLoop) {
+        const Eigen::Vector2d centroid = rest.V.colwise().mean().head<2>().transpose();
+        const int outer = outer_boundary_loop(rest.V, loops, centroid);
+        if (loop == Support::kInnerLoop && loops.size() != 2)
+          throw ParameterError(detail::concat(field, ".boundary: \"inner\" needs exactly two boundary loops, the "
+                                              "mesh has ", loops.size(), "; give the loop's index (0..",
+                                              loops.size() - 1, ")"));
+        loop = loop == Support::kOuterLoop ? outer : 1 - outer;
+      }
+      if (loop >= static_cast<int>(loops.size()))
+        throw ParameterError(detail::concat(field, ".boundary: loop ", loop, " but the mesh has ", loops.size(),
+                                            " boundary loop(s), 0..", loops.size() - 1));
+      held = loops[loop];
+      break;
+    }
+    case Support::Region::Circle:
+      for (int v = 0; v < rest.num_vertices(); ++v)
+        if ((rest.V.row(v).head<2>().transpose() - u.circle.center).norm() <= u.circle.radius + kRegionSlack)
+          held.push_back(v);
+      break;
+    case Support::Region::Box:
+      for (int v = 0; v < rest.num_vertices(); ++v) {
+        const Eigen::Vector3d x = rest.V.row(v).transpose();
+        if ((x.array() >= u.min.array() - kRegionSlack).all() && (x.array() <= u.max.array() + kRegionSlack).all())
+          held.push_back(v);
+      }
+      break;
+    case Support::Region::Vertices:
+      for (std::size_t i = 0; i < u.vertices.size(); ++i)
+        if (u.vertices[i] >= rest.num_vertices())
+          throw ParameterError(detail::concat(field, ".vertices[", i, "]: vertex ", u.vertices[i], " outside [0, ",
+                                              rest.num_vertices(), ") of the mesh"));
+      held = u.vertices;
+      break;
+  }
+  if (held.empty()) throw ParameterError(field + ": the region holds no rest vertex");
+  std::sort(held.begin(), held.end());
+  held.erase(std::unique(held.begin(), held.end()), held.end());
+  return held;
+}
+
+// The supports: their vertices join `fixed`; a clamp's boundary edges (both ends held by it) join `clamped_edges`.
+// A clamp on a boundary loop needs every bending model to hold the tangent plane on the boundary edge itself
+// (ModelInfo::boundary_clamp); a model that cannot is refused by name rather than silently simply supported.
+void apply_supports(const Scene& scene, const TriangleMesh& rest, const MeshTopology& topology,
+                    std::vector<int>& fixed, std::vector<int>& clamped_edges) {
+  const auto& supports = scene.constraints.supports;
+  for (std::size_t k = 0; k < supports.size(); ++k) {
+    const ConstraintSpec::Support& u = supports[k];
+    const std::vector<int> held = support_vertices(u, k, rest, topology);
+    fixed.insert(fixed.end(), held.begin(), held.end());
+    if (u.type != ConstraintSpec::Support::Type::Clamp) continue;
+    for (int e : topology.boundary_edges)
+      if (std::binary_search(held.begin(), held.end(), topology.edges[e][0]) &&
+          std::binary_search(held.begin(), held.end(), topology.edges[e][1]))
+        clamped_edges.push_back(e);
+    if (u.region != ConstraintSpec::Support::Region::Boundary) continue;
+    for (std::size_t m = 0; m < scene.energies.size(); ++m) {
+      const ModelInfo& model = find_model(scene.energies[m].model);
+      if (model.kind == ModelKind::Bending && !model.boundary_clamp)
+        throw ParameterError(detail::concat(
+            "constraints.supports[", k, "]: a clamp on a boundary loop needs a bending model that holds the tangent "
+            "plane on the boundary edge (KL-director-tan, KL-director-sin); energies[", m, "] ", model.id,
+            " holds only the positions there, which is a simple support. Use \"type\": \"simple\", or clamp a "
+            "circle or box that covers two rows of vertices (docs/models.md, Supports)"));
+    }
+  }
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  std::sort(clamped_edges.begin(), clamped_edges.end());
+  clamped_edges.erase(std::unique(clamped_edges.begin(), clamped_edges.end()), clamped_edges.end());
 }
 
 Eigen::VectorXd dead_load(const LoadSpec& l, const TriangleMesh& rest, const Eigen::VectorXd& masses) {
@@ -139,14 +226,19 @@ std::unique_ptr<BuiltScene> build_scene(const Scene& scene) {
   auto b = std::make_unique<BuiltScene>();
   b->rest = make_scene_mesh(scene.mesh, &b->grid);
   b->topology = build_topology(b->rest.F, b->rest.num_vertices());
-  b->objective = Objective(b->rest.num_vertices());
+  b->fixed_vertices = fixed_vertices(scene.constraints, b->rest, b->moving_clamps);
+  apply_supports(scene, b->rest, b->topology, b->fixed_vertices, b->clamped_edges);
+  std::vector<std::string> ids;
+  for (const EnergySpec& e : scene.energies) ids.push_back(e.model);
+  const DofLayout layout = objective_layout(ModelContext{b->rest, b->topology, scene.material}, ids);
+  b->objective = Objective(layout);
   for (std::size_t k = 0; k < scene.energies.size(); ++k) {
     const EnergySpec& e = scene.energies[k];
     const ModelInfo& model = find_model(e.model);
     if (needs_quad_grid(model) && !b->grid)
       throw ParameterError(detail::concat("energies[", k, "].model: ", e.model,
                                           " is a quad-grid model; use mesh.generator \"rectangle\""));
-    const ModelContext context{b->rest, b->topology, e.material, b->grid ? &*b->grid : nullptr};
+    const ModelContext context{b->rest, b->topology, e.material, b->grid ? &*b->grid : nullptr, &b->clamped_edges};
     if (model.is_force_model())  // no energy: static scenes refuse it, dynamic ones add its forces
       b->objective.add_force_term(model.make_force(context));
     else
@@ -160,20 +252,25 @@ std::unique_ptr<BuiltScene> build_scene(const Scene& scene) {
       throw ParameterError(detail::concat("obstacles[", k, "]: ", e.what()));
     }
   }
-  b->fixed_vertices = fixed_vertices(scene.constraints, b->rest, b->moving_clamps);
-  b->dofs = DofMap(3 * b->rest.num_vertices(), vertex_dofs(b->fixed_vertices));
-  b->masses = scene.material.areal_density * lumped_masses(b->rest, 1.0);
-  b->load = dead_load(scene.loads, b->rest, b->masses);
-  b->start = as_dof_vector(b->rest.V);
+  // Held: the supports' vertices and, for the director shells, the directors of clamped boundary edges (at their
+  // rest value 0: kl_director.hpp).
+  std::vector<int> held_dofs = vertex_dofs(b->fixed_vertices);
+  if (layout.num_scalars > 0)
+    for (int e : b->clamped_edges) held_dofs.push_back(layout.num_position_dofs() + e);
+  b->dofs = DofMap(layout.num_dofs(), held_dofs);
+  // Directors carry no inertia (mass 0) and no dead load: quasi-static unknowns of every step's potential.
+  b->masses = layout.with_zero_scalars(scene.material.areal_density * lumped_masses(b->rest, 1.0));
+  b->load = layout.with_zero_scalars(dead_load(scene.loads, b->rest, b->masses.head(layout.num_position_dofs())));
+  b->start = layout.with_zero_scalars(as_dof_vector(b->rest.V));
   if (!scene.initial_state.positions_obj.empty()) {
     const TriangleMesh start = read_obj(scene.initial_state.positions_obj);
     if (start.num_vertices() != b->rest.num_vertices())
       throw ParameterError(detail::concat("initial_state.positions_obj: '", scene.initial_state.positions_obj, "' has ",
                                           start.num_vertices(), " vertices, the mesh ", b->rest.num_vertices()));
-    b->start = as_dof_vector(start.V);
+    b->start.head(layout.num_position_dofs()) = as_dof_vector(start.V);
   }
   if (!scene.initial_state.transfer_rest_obj.empty()) {
-    b->start = as_dof_vector(transferred_start(scene.initial_state, b->rest));
+    b->start.head(layout.num_position_dofs()) = as_dof_vector(transferred_start(scene.initial_state, b->rest));
     // Held vertices stay where the constraints put them (at rest): the other mesh's support edge is a polygon
     // inscribed in this one's, so a held vertex just outside it would otherwise take up a little of the free
     // fabric's displacement and hold the sheet there.
@@ -192,6 +289,14 @@ std::unique_ptr<BuiltScene> build_scene(const Scene& scene) {
                                : std::cos(init.perturbation_mode * std::atan2(b->start[3 * v + 1], b->start[3 * v]));
       b->start[3 * v + 2] += init.perturbation * shape;
     }
+  }
+  // A start given by positions alone (an OBJ, a transfer, a perturbation) carries no directors: they are the
+  // minimisers at those positions, with the clamped ones held (edge_unknowns.hpp).
+  if (layout.num_scalars > 0 && (b->start.head(layout.num_position_dofs()) - as_dof_vector(b->rest.V)).any()) {
+    const SolverSummary s = minimise_scalar_unknowns(b->objective, b->start, b->clamped_edges);
+    if (!s.usable)
+      throw NumericalError(detail::concat("initial_state: the edge directors at the start positions could not be "
+                                          "solved for (", to_string(s.status), ": ", s.message, ")"));
   }
   b->build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return b;

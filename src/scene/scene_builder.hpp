@@ -24,6 +24,8 @@ struct BuiltScene {
   std::optional<QuadGrid> grid;        ///< the rectangle generator's quad grid (grid models need it)
   Objective objective{0};              ///< the named energy terms, in scene order
   std::vector<int> fixed_vertices;     ///< sorted, unique
+  /// Boundary edges held by a clamp support (sorted; their directors are held when the objective has them).
+  std::vector<int> clamped_edges;
   /// The clamp boxes that move (constraints.clamp_boxes[k].motion): their vertices and rest positions.
   struct MovingClamp {
     ClampMotion motion;
@@ -32,9 +34,10 @@ struct BuiltScene {
   };
   std::vector<MovingClamp> moving_clamps;
   DofMap dofs;
-  Eigen::VectorXd load;                ///< dead loads f (N per DOF): E_total = E(x) − fᵀx
-  Eigen::VectorXd masses;              ///< lumped masses per DOF (kg), ρ_A Ā/3 per vertex
-  Eigen::VectorXd start;               ///< x0 (m): rest positions plus the initial perturbation
+  /// The vectors below have objective.num_dofs() entries: positions, then the edge directors (dof_layout.hpp).
+  Eigen::VectorXd load;                ///< dead loads f (N per DOF): E_total = E(x) − fᵀx; 0 on directors
+  Eigen::VectorXd masses;              ///< lumped masses per DOF (kg), ρ_A Ā/3 per vertex; 0 on directors
+  Eigen::VectorXd start;               ///< x0: rest positions plus the initial perturbation (m), directors (rad)
   double build_seconds = 0.0;
 };
 

@@ -131,6 +131,43 @@ ConstraintSpec read_constraints(JsonObject j) {
     b.finish();
     s.clamp_boxes.push_back(box);
   }
+  for (JsonObject u : j.objects("supports")) {
+    using Support = ConstraintSpec::Support;
+    Support support;
+    support.type = u.string("type", std::nullopt, {"clamp", "simple"}) == "clamp" ? Support::Type::Clamp
+                                                                                 : Support::Type::Simple;
+    const int regions = u.has("boundary") + u.has("circle") + u.has("box") + u.has("vertices");
+    if (regions != 1)
+      u.fail("type", "a support names exactly one region: \"boundary\" (\"outer\", \"inner\" or a loop index), "
+                     "\"circle\" {center, radius}, \"box\" {min, max} or \"vertices\" [indices]");
+    if (u.has("boundary")) {
+      support.region = Support::Region::Boundary;
+      const nlohmann::json& loop = u.raw("boundary");
+      if (loop.is_number_integer()) {
+        support.loop = u.integer("boundary", std::nullopt, 0, kMaxInt);
+      } else {
+        support.loop = u.string("boundary", std::nullopt, {"outer", "inner"}) == "outer" ? Support::kOuterLoop
+                                                                                          : Support::kInnerLoop;
+      }
+    } else if (auto c = u.object("circle")) {
+      support.region = Support::Region::Circle;
+      support.circle.center = c->vector("center", 2, Eigen::Vector2d(0.0, 0.0));
+      support.circle.radius = c->number("radius", std::nullopt, 0.0, kInf, true);
+      c->finish();
+    } else if (auto b = u.object("box")) {
+      support.region = Support::Region::Box;
+      support.min = b->vector("min", 3, std::nullopt);
+      support.max = b->vector("max", 3, std::nullopt);
+      if ((support.min.array() > support.max.array()).any()) b->fail("max", "every entry of max must be >= the one of min");
+      b->finish();
+    } else {
+      support.region = Support::Region::Vertices;
+      support.vertices = u.integers("vertices", 0, kMaxInt);
+      if (support.vertices.empty()) u.fail("vertices", "must list at least one vertex index");
+    }
+    u.finish();
+    s.supports.push_back(support);
+  }
   j.finish();
   return s;
 }

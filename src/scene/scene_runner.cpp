@@ -1,5 +1,6 @@
 #include <bendlab/scene/scene_runner.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -69,21 +70,28 @@ nlohmann::json term_costs(const Objective& objective, const Eigen::VectorXd& x) 
   return out;
 }
 
-// Per-vertex energy density of one term, J/m²: each element's energy shared equally by its stencil's vertices,
-// over the vertex's barycentric rest area.
+// Per-vertex energy density of one term, J/m²: each element's energy shared equally by its stencil's vertices
+// (not its scalar unknowns), over the vertex's barycentric rest area.
 Eigen::VectorXd energy_density(const TermBase& term, const Eigen::VectorXd& x, const Eigen::VectorXd& vertex_area) {
   const Eigen::VectorXd values = term.element_values(x);
   const ElementList list = term.elements();
-  Eigen::VectorXd density = Eigen::VectorXd::Zero(vertex_area.size());
-  for (int e = 0; e < list.num_elements; ++e)
-    for (int i = 0; i < list.stencil_size; ++i) density[list.element(e)[i]] += values[e] / list.stencil_size;
+  const int num_vertices = static_cast<int>(vertex_area.size());
+  Eigen::VectorXd density = Eigen::VectorXd::Zero(num_vertices);
+  for (int e = 0; e < list.num_elements; ++e) {
+    const int* node = list.element(e);
+    const int vertices = static_cast<int>(std::count_if(node, node + list.stencil_size,
+                                                         [&](int n) { return n < num_vertices; }));
+    for (int i = 0; i < list.stencil_size; ++i)
+      if (node[i] < num_vertices) density[node[i]] += values[e] / vertices;
+  }
   for (int v = 0; v < density.size(); ++v) density[v] = vertex_area[v] > 0.0 ? density[v] / vertex_area[v] : 0.0;
   return density;
 }
 
 void write_state(const std::string& dir, const BuiltScene& b, const Scene& scene, const Eigen::VectorXd& x,
                  const Eigen::VectorXd& residual) {
-  const TriangleMesh mesh{as_positions(x), b.rest.F};
+  const int num_vertices = b.rest.num_vertices();
+  const TriangleMesh mesh{as_positions(x, num_vertices), b.rest.F};
   if (scene.outputs.obj) write_obj(dir + "final.obj", mesh);
   if (!scene.outputs.vtk) return;
   VtkFields fields;
@@ -96,13 +104,21 @@ void write_state(const std::string& dir, const BuiltScene& b, const Scene& scene
   Eigen::VectorXd fixed = Eigen::VectorXd::Zero(b.rest.num_vertices());
   for (int v : b.fixed_vertices) fixed[v] = 1.0;
   fields.vertex_scalars.emplace_back("fixed", fixed);
-  fields.vertex_vectors.emplace_back("displacement_m", as_positions(x) - b.rest.V);
-  fields.vertex_vectors.emplace_back("residual_force_N", as_positions(residual));
+  fields.vertex_vectors.emplace_back("displacement_m", as_positions(x, num_vertices) - b.rest.V);
+  fields.vertex_vectors.emplace_back("residual_force_N", as_positions(residual, num_vertices));
+  const DofLayout& layout = b.objective.layout();
+  if (layout.num_scalars > 0) {
+    // The edge directors φ (rad) of each face's edges opposite its corners 0, 1, 2 (kl_director.hpp).
+    Positions directors(b.rest.num_faces(), 3);
+    for (int f = 0; f < b.rest.num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) directors(f, k) = x[layout.num_position_dofs() + b.topology.face_edges[f][k]];
+    fields.face_vectors.emplace_back("edge_directors_rad", directors);
+  }
   write_vtk(dir + "final.vtk", mesh, fields);
 }
 
 nlohmann::json cusick_metrics(const CusickSpec& c, const BuiltScene& b, const Eigen::VectorXd& x) {
-  const TriangleMesh mesh{as_positions(x), b.rest.F};
+  const TriangleMesh mesh{as_positions(x, b.rest.num_vertices()), b.rest.F};
   const Eigen::VectorXd areas = face_areas(b.rest);
   double disk_area = 0.0;
   for (int f = 0; f < b.rest.num_faces(); ++f) {
@@ -173,6 +189,8 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
                         {"vertices", b.rest.num_vertices()},
                         {"faces", b.rest.num_faces()},
                         {"fixed_vertices", b.fixed_vertices.size()},
+                        {"edge_directors", b.objective.layout().num_scalars},
+                        {"clamped_boundary_edges", b.clamped_edges.size()},
                         {"free_dofs", b.dofs.num_free()},
                         {"mean_edge_length_m", edge},
                         {"stretch_bend_ratio",
@@ -180,10 +198,19 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
                              scene.material.bending_stiffness() * edge * edge},
                         {"build_seconds", b.build_seconds}};
   log << "scene '" << scene.name << "': " << b.rest.num_vertices() << " vertices, " << b.rest.num_faces()
-      << " faces, " << b.fixed_vertices.size() << " held, " << b.dofs.num_free() << " free DOFs\n";
-  for (const auto& term : b.objective.terms())
-    log << "  term " << term->name() << ": " << term->elements().num_elements << " elements of "
-        << term->elements().stencil_size << " vertices\n";
+      << " faces, " << b.fixed_vertices.size() << " held, ";
+  if (b.objective.layout().num_scalars > 0)
+    log << b.objective.layout().num_scalars << " edge directors (" << b.clamped_edges.size() << " clamped), ";
+  log << b.dofs.num_free() << " free DOFs\n";
+  for (const auto& term : b.objective.terms()) {
+    const ElementList list = term->elements();
+    const int vertices = list.num_elements == 0 ? 0
+                             : static_cast<int>(std::count_if(list.element(0), list.element(0) + list.stencil_size,
+                                                              [&](int n) { return n < b.rest.num_vertices(); }));
+    log << "  term " << term->name() << ": " << list.num_elements << " elements of " << vertices << " vertices";
+    if (vertices < list.stencil_size) log << " + " << list.stencil_size - vertices << " edge directors";
+    log << "\n";
+  }
   log << format("  dead loads: |f| = %.4g N; Eh/D * l^2 = %.3g (l = %.4g m, the mean edge)\n", b.load.norm(),
                 result["stretch_bend_ratio"].get<double>(), edge);
 
@@ -286,7 +313,12 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
     TimeIntegrator integrator(total, b.dofs, b.masses, x, Eigen::VectorXd::Zero(x.size()), to);
     std::unique_ptr<FrameWriter> writer;
     if (scene.outputs.frames) writer = std::make_unique<FrameWriter>(dir + "frames", b.rest.F, scene.outputs.obj, scene.outputs.vtk);
-    if (writer) writer->write(0, integrator.positions(), integrator.velocities());
+    // Frames hold the positions and velocities of the vertices (the directors are written with the final state).
+    const int position_dofs = b.objective.layout().num_position_dofs();
+    const auto write_frame = [&](int index) {
+      writer->write(index, integrator.positions().head(position_dofs), integrator.velocities().head(position_dofs));
+    };
+    if (writer) write_frame(0);
     log << "dynamics (" << to_string(to.scheme) << ", dt = " << to.time_step << " s): " << dy.frames << " frames x "
         << dy.steps_per_frame << " steps\n"
         << "  frame     time [s]   potential [J]     kinetic [J]  newton-it  elapsed [s]  ETA [s]\n";
@@ -307,7 +339,7 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
         if (!s.usable) status = to_string(s.status), usable = false;
       }
       x = integrator.positions();
-      if (writer) writer->write(frame, integrator.positions(), integrator.velocities());
+      if (writer) write_frame(frame);
       const double elapsed = seconds_since(t_dyn);
       const double eta = elapsed / frame * (dy.frames - frame);
       log << format("  %5.0f  %11.5f  %+.8e  %.8e", frame, integrator.time(), integrator.potential_energy(),

@@ -245,10 +245,13 @@ ShellResult solve_shell_problem(const ShellProblem& problem, const std::string& 
     r.skipped = e.what();
     return r;
   }
+  // A director model's unknowns follow the positions (dof_layout.hpp): no load on them, free, at rest 0.
+  const DofLayout& layout = objective.layout();
+  load = layout.with_zero_scalars(load);
   const ObjectiveFunction base(objective);
   const LoadScaledFunction loaded(base, load, options.load_factor);
   const DofMap dofs(objective.num_dofs(), problem.fixed_dofs);
-  const Eigen::VectorXd rest = as_dof_vector(problem.mesh.V);
+  const Eigen::VectorXd rest = layout.with_zero_scalars(as_dof_vector(problem.mesh.V));
   Eigen::VectorXd x = rest;
   const SolverSummary summary = solve_static(loaded, dofs, x);
   r.converged = summary.status == SolverStatus::Converged;

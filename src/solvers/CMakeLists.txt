@@ -14,6 +14,7 @@ add_library(bendlab_solvers
   solver_options.cpp
   solver_summary.cpp
   newton.cpp
+  edge_unknowns.cpp
   residual_newton.cpp
   nlopt_backend.cpp
   ceres_backend.cpp

@@ -50,12 +50,12 @@ StiffnessRun run_stiffness_case(const ModelInfo& bending, double ratio) {
 
   std::vector<int> clamped;  // rows j = 0 and 1: vertex j·(nx+1) + i
   for (int v = 0; v < 2 * (kCells + 1); ++v) clamped.push_back(v);
-  const DofMap dofs(3 * mesh.num_vertices(), vertex_dofs(clamped));
+  const DofMap dofs(objective.num_dofs(), vertex_dofs(clamped));
 
   StiffnessRun run;
   run.model = bending.id;
   run.ratio = ratio;
-  Eigen::VectorXd x = as_dof_vector(mesh.V);
+  Eigen::VectorXd x = objective.layout().with_zero_scalars(as_dof_vector(mesh.V));  // directors (if any) at rest
   const ObjectiveFunction energy(objective);
   run.summary = solve_static(energy, dofs, x);
   const int tip = kCells * (kCells + 1) + kCells / 2;  // middle of the free edge y = L

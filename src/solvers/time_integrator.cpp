@@ -117,9 +117,16 @@ TimeIntegrator::TimeIntegrator(const EnergyFunction& energy, const DofMap& dofs,
   BENDLAB_REQUIRE(dofs.num_dofs() == n && mass_.size() == n && x_.size() == n && v_.size() == n,
                   "sizes: energy ", n, ", DofMap ", dofs.num_dofs(), ", mass ", mass_.size(), ", x0 ", x_.size(),
                   ", v0 ", v_.size());
+  // A free DOF of mass 0 (an edge director, dof_layout.hpp) is a quasi-static unknown of each step's incremental
+  // potential: the implicit schemes minimise over it with no inertia term; the explicit scheme cannot (it divides
+  // by the mass).
+  const bool implicit = options_.scheme != IntegratorScheme::SymplecticEuler;
   for (int d : dofs.free_dofs())
-    if (!(mass_[d] > 0.0))
-      throw ParameterError(detail::concat("TimeIntegrator: mass of free DOF ", d, " is ", mass_[d], ", must be > 0"));
+    if (!(mass_[d] > 0.0) && !(implicit && mass_[d] == 0.0))
+      throw ParameterError(detail::concat("TimeIntegrator: mass of free DOF ", d, " is ", mass_[d], ", must be > 0",
+                                          implicit ? " (or 0 for a massless unknown such as an edge director)"
+                                                   : "; massless unknowns (edge directors) need an implicit scheme "
+                                                     "(backward-euler, bdf2)"));
   for (int d : dofs.fixed_dofs()) v_[d] = 0.0;
 }
 

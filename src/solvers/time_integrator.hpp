@@ -57,7 +57,9 @@ Eigen::VectorXd lumped_masses(const TriangleMesh& rest, double areal_density);
 class TimeIntegrator {
  public:
   /// `energy` E(x) (internal + external potentials), `dofs` which DOFs move, `mass` per DOF (kg, > 0 on free
-  /// DOFs), x0 (m) and v0 (m/s) the initial state (3·#V each). The energy and the DofMap must outlive this.
+  /// DOFs; 0 allowed on the implicit schemes for massless unknowns — edge directors, which are then quasi-static
+  /// unknowns of every step's incremental potential), x0 (m) and v0 (m/s) the initial state (energy.num_dofs()
+  /// entries each). The energy and the DofMap must outlive this.
   TimeIntegrator(const EnergyFunction& energy, const DofMap& dofs, Eigen::VectorXd mass, Eigen::VectorXd x0,
                  Eigen::VectorXd v0, const TimeIntegratorOptions& options = {});
 

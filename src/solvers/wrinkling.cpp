@@ -118,7 +118,7 @@ WrinklingRun run_wrinkling_case(const WrinklingOptions& options) {
       clamped.push_back(vertex(i, j));
       if (i >= nx - 1) moving.push_back(vertex(i, j));
     }
-  const DofMap dofs(3 * mesh.num_vertices(), vertex_dofs(clamped));
+  const DofMap dofs(objective.num_dofs(), vertex_dofs(clamped));
   const double dx = options.length / nx;
   const double clamp_length = options.length - 2.0 * dx;  // L_c, between the inner clamp columns
 
@@ -129,7 +129,8 @@ WrinklingRun run_wrinkling_case(const WrinklingOptions& options) {
   run.cm_wavelength = cerda_mahadevan_wavelength(clamp_length, options.thickness, options.poisson_ratio,
                                                  options.strain);
   run.perturbation = options.perturbation * options.thickness;
-  Eigen::VectorXd x = as_dof_vector(mesh.V);
+  Eigen::VectorXd x = objective.layout().with_zero_scalars(as_dof_vector(mesh.V));  // directors (if any) at rest
+  const int position_dofs = objective.layout().num_position_dofs();
   // The perturbed solves tighten Newton's energy test (function_tolerance, relative to the stretching energy) to
   // 1e-18: at the default 1e-14 the energy a 1 µm kick releases near threshold is below it, and BW98 at γ = 0.1
   // "converged" at the flat saddle after 4 kicks (measured); with 0 the solves end in a line-search failure at
@@ -158,7 +159,7 @@ WrinklingRun run_wrinkling_case(const WrinklingOptions& options) {
     if (options.perturbation_shape == WrinklePerturbation::Noise) {
       std::mt19937 random(options.seed + static_cast<unsigned>(step));
       for (int d : dofs.free_dofs())
-        if (d % 3 == 2)  // uniform in [−a, a), mapped by hand as in make_rectangle (portable across libraries)
+        if (d < position_dofs && d % 3 == 2)  // uniform in [−a, a), mapped by hand as in make_rectangle
           x[d] += run.perturbation * (2.0 * (static_cast<double>(random()) / 4294967296.0) - 1.0);
       solve(true, step);
       continue;
@@ -173,7 +174,7 @@ WrinklingRun run_wrinkling_case(const WrinklingOptions& options) {
       if (!report.success || !report.saddle) break;
       Eigen::VectorXd mode = dofs.extend(report.modes.col(0));
       Eigen::Index largest = 0;
-      mode.cwiseAbs().maxCoeff(&largest);
+      mode.head(position_dofs).cwiseAbs().maxCoeff(&largest);  // scaled by its largest displacement (m)
       x += (run.perturbation / mode[largest]) * mode;
       ++run.kicks;
       solve(true, step);

@@ -5,6 +5,7 @@
 
 #include <bendlab/energies/core/objective.hpp>
 #include <bendlab/mesh/topology.hpp>
+#include <bendlab/solvers/edge_unknowns.hpp>
 
 namespace bendlab {
 
@@ -16,14 +17,18 @@ BendingEvaluation evaluate_bending(const ModelInfo& model, const TriangleMesh& r
   };
   const Clock::time_point t0 = Clock::now();
   const MeshTopology topology = build_topology(rest.F, rest.num_vertices());
-  Objective objective(rest.num_vertices());
-  objective.add_term(model.make(ModelContext{rest, topology, material, grid}));
+  const ModelContext context{rest, topology, material, grid};
+  Objective objective(objective_layout(context, {model.id}));
+  objective.add_term(model.make(context));
   objective.pattern();  // the Hessian pattern is built once per topology: part of building, not of assembly
+  Eigen::VectorXd x = objective.layout().with_zero_scalars(as_dof_vector(deformed));
+  // A director model's state is the deformed positions with the directors that belong to them (all free).
+  if (objective.layout().num_scalars > 0) minimise_scalar_unknowns(objective, x);
   const Clock::time_point t1 = Clock::now();
   Eigen::VectorXd g;
   Eigen::SparseMatrix<double> h;
   BendingEvaluation e;
-  e.energy = objective.hessian(as_dof_vector(deformed), g, h);
+  e.energy = objective.hessian(x, g, h);
   const Clock::time_point t2 = Clock::now();
   e.build_seconds = seconds(t0, t1);
   e.hessian_seconds = seconds(t1, t2);

@@ -93,8 +93,9 @@ StudyRun CantileverProblem::run(const ModelInfo& model, const std::string& patte
   const ModelContext context{rest, topology, material, &grid};
   const Objective internal = make_objective(context, {"stvk", model.id});
   const Objective weight = make_objective(context, {"gravity"});
-  Eigen::VectorXd x = as_dof_vector(rest.V);
-  const Eigen::VectorXd load = constant_load(weight, x);
+  // A director model's unknowns follow the positions (dof_layout.hpp): at rest 0, carrying no weight.
+  Eigen::VectorXd x = internal.layout().with_zero_scalars(as_dof_vector(rest.V));
+  const Eigen::VectorXd load = internal.layout().with_zero_scalars(constant_load(weight, as_dof_vector(rest.V)));
 
   std::vector<int> clamped, tip;
   for (int v = 0; v < rest.num_vertices(); ++v) {

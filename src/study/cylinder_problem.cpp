@@ -6,6 +6,7 @@
 
 #include <bendlab/common/error.hpp>
 #include <bendlab/energies/calibration.hpp>
+#include <bendlab/solvers/edge_unknowns.hpp>
 #include <bendlab/study/bending_evaluation.hpp>
 
 namespace bendlab {
@@ -54,7 +55,10 @@ StudyRun CylinderProblem::run(const ModelInfo& model, const std::string& pattern
   const std::optional<QuadGrid> grid = calibration_grid(mesh_pattern, resolution);
   const QuadGrid* g = grid ? &*grid : nullptr;
   const Material material;  // the default material, as the calibration tables of docs/models.md
-  const CylinderCalibration c = cylinder_calibration(model, sheet, material, kRadius, direction, g);
+  const CylinderCalibration c =
+      cylinder_calibration(model, sheet, material, kRadius, direction, g, [](const Objective& o, Eigen::VectorXd& x) {
+        minimise_scalar_unknowns(o, x);
+      });
   const BendingEvaluation e =
       evaluate_bending(model, sheet, g, material, calibration_cylinder(model, sheet.V, kRadius, direction));
   return energy_ratio_run(model, pattern, resolution, e, c.ratio);

@@ -38,3 +38,11 @@ bendlab_add_test_binary(test_shell
 )
 target_link_libraries(test_shell PRIVATE bendlab_energies)
 target_include_directories(test_shell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The director shells (bending/kl_director.hpp) in their own binary: their convergence tests solve for the
+# directors (src/solvers/edge_unknowns.hpp), so this binary links the solvers too.
+bendlab_add_test_binary(test_director
+  bending/kl_director.cpp
+)
+target_link_libraries(test_director PRIVATE bendlab_solvers bendlab_energies)
+target_include_directories(test_director PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

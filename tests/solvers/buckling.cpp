@@ -52,8 +52,8 @@ Buckled buckle(const std::string& model, double c, int nx) {
   std::vector<int> clamped;
   for (int j = 0; j <= ny; ++j)
     for (int i : {0, 1, nx - 1, nx}) clamped.push_back(j * (nx + 1) + i);
-  const DofMap dofs(3 * mesh.num_vertices(), vertex_dofs(clamped));
-  Eigen::VectorXd x = as_dof_vector(mesh.V);
+  const DofMap dofs(objective.num_dofs(), vertex_dofs(clamped));
+  Eigen::VectorXd x = objective.layout().with_zero_scalars(as_dof_vector(mesh.V));  // directors (if any) at 0
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     const double x0 = x[3 * v];
     x[3 * v] = (1.0 - c) * x0;

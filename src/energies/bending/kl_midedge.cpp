@@ -47,6 +47,25 @@ Eigen::Matrix3d orthotropic_stiffness(const Eigen::Vector3d& a1, const Eigen::Ve
 
 }  // namespace
 
+Eigen::Matrix3d midedge_bending_stiffness(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
+                                          const KLMidedge::Params& p) {
+  const double area = 0.5 * a1.cross(a2).norm();
+  if (p.orthotropic) return orthotropic_stiffness(a1, a2, area, *p.orthotropic);
+  // K_ij = Ā D [ν tr(Ī⁻¹B_i) tr(Ī⁻¹B_j) + (1−ν) tr(Ī⁻¹B_i Ī⁻¹B_j)], so ½δᵀKδ = Ā (D/2)[ν(tr M)² + (1−ν)tr M²].
+  Eigen::Matrix2d metric;
+  metric << a1.dot(a1), a1.dot(a2), a1.dot(a2), a2.dot(a2);
+  const Eigen::Matrix2d inverse_metric = metric.inverse();
+  Eigen::Matrix2d m[3];
+  for (int i = 0; i < 3; ++i) m[i] = inverse_metric * coefficient_basis(i);
+  const double nu = p.poisson_ratio;
+  Eigen::Matrix3d stiffness;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      stiffness(i, j) =
+          area * p.bending_stiffness * (nu * m[i].trace() * m[j].trace() + (1.0 - nu) * (m[i] * m[j]).trace());
+  return stiffness;
+}
+
 KLMidedge::Rest KLMidedge::make_rest(const Eigen::Matrix<double, 18, 1>& x, const Params& p,
                                      std::array<bool, 3> free_edge) {
   const Eigen::Vector3d q[3] = {x.segment<3>(0), x.segment<3>(3), x.segment<3>(6)};
@@ -66,21 +85,7 @@ KLMidedge::Rest KLMidedge::make_rest(const Eigen::Matrix<double, 18, 1>& x, cons
     hinge_rest_geometry(hinge);  // rejects a degenerate neighbour face
     rest.rest_coefficient[i] = midedge_coefficient<double>(q[(i + 1) % 3], q[(i + 2) % 3], q[i], hinge.tail<3>());
   }
-  if (p.orthotropic) {
-    rest.stiffness = orthotropic_stiffness(a1, a2, area, *p.orthotropic);
-  } else {
-    // K_ij = Ā D [ν tr(Ī⁻¹B_i) tr(Ī⁻¹B_j) + (1−ν) tr(Ī⁻¹B_i Ī⁻¹B_j)], so ½δᵀKδ = Ā (D/2)[ν(tr M)² + (1−ν)tr M²].
-    Eigen::Matrix2d metric;
-    metric << a1.dot(a1), a1.dot(a2), a1.dot(a2), a2.dot(a2);
-    const Eigen::Matrix2d inverse_metric = metric.inverse();
-    Eigen::Matrix2d m[3];
-    for (int i = 0; i < 3; ++i) m[i] = inverse_metric * coefficient_basis(i);
-    const double nu = p.poisson_ratio;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        rest.stiffness(i, j) =
-            area * p.bending_stiffness * (nu * m[i].trace() * m[j].trace() + (1.0 - nu) * (m[i] * m[j]).trace());
-  }
+  rest.stiffness = midedge_bending_stiffness(a1, a2, p);
   // Minimise out each free director: one step of Gaussian elimination per free edge (together the Schur
   // complement of K on the interior edges). K_bb > 0 because Ψ is positive definite for D > 0, −1 < ν < 1.
   for (int b = 0; b < 3; ++b) {

@@ -118,6 +118,13 @@ struct KLMidedge {
 
 extern template class Term<KLMidedge>;
 
+/// K (J/m²) of a rest face with edge vectors a1 = q1 − q0, a2 = q2 − q0 (m): the bending energy of the face is
+/// ½ δᵀ K δ in the mid-edge coefficients δ = c − c̄ (m), for every mid-edge model (KL-midedge, the director
+/// shells of kl_director.hpp). Isotropic (D, ν) or orthotropic (Params::orthotropic); throws bendlab::Error when
+/// the warp direction is normal to the face. Precondition: a non-degenerate face.
+Eigen::Matrix3d midedge_bending_stiffness(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
+                                          const KLMidedge::Params& params);
+
 /// One stencil per face: (q0, q1, q2, p0, p1, p2), p_i the apex across the edge opposite q_i, or q_i when that
 /// edge is on the boundary (`free_edge` then says so). Throws MeshError for a non-manifold or inconsistently
 /// oriented neighbour.

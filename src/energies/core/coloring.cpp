@@ -4,10 +4,10 @@
 
 namespace bendlab {
 
-std::vector<std::vector<int>> color_elements(const ElementList& elements, int num_vertices) {
+std::vector<std::vector<int>> color_elements(const ElementList& elements, int num_nodes) {
   // used[v] is a bit mask of the colours (< 64) already touching vertex v; colours ≥ 64 are found by a slower
   // scan of `colors_of_vertex`, which real meshes (≤ ~30 colours for hinges) never reach.
-  std::vector<std::uint64_t> used(num_vertices, 0);
+  std::vector<std::uint64_t> used(num_nodes, 0);
   std::vector<std::vector<int>> colors_of_vertex;
   std::vector<std::vector<int>> colors;
   for (int e = 0; e < elements.num_elements; ++e) {
@@ -18,7 +18,7 @@ std::vector<std::vector<int>> color_elements(const ElementList& elements, int nu
     if (~mask != 0) {
       color = __builtin_ctzll(~mask);
     } else {
-      if (colors_of_vertex.empty()) colors_of_vertex.resize(num_vertices);
+      if (colors_of_vertex.empty()) colors_of_vertex.resize(num_nodes);
       color = 64;
       for (bool clash = true; clash; ) {
         clash = false;

@@ -15,8 +15,9 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-double automatic_length_scale(const Eigen::VectorXd& x) {
-  const int n = static_cast<int>(x.size() / 3);
+// From the positions block of x only (3·num_vertices entries; dof_layout.hpp).
+double automatic_length_scale(const Eigen::VectorXd& x, int num_vertices) {
+  const int n = num_vertices;
   if (n == 0) return 1.0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (int i = 0; i < n; ++i) centroid += x.segment<3>(3 * i);
@@ -105,13 +106,17 @@ DerivativeCheckReport check_derivatives(const Objective& objective, const Eigen:
                          "and num_steps >= 2");
   const int n = objective.num_dofs();
   DerivativeCheckReport report;
-  report.length_scale = options.length_scale > 0.0 ? options.length_scale : automatic_length_scale(x);
+  const int position_dofs = objective.layout().num_position_dofs();
+  report.length_scale =
+      options.length_scale > 0.0 ? options.length_scale : automatic_length_scale(x, objective.num_vertices());
   const double L = report.length_scale;
+  // The scale of each DOF's perturbation: L for a position, scalar_scale for a scalar unknown (its own unit).
+  const auto scale_of = [&](int i) { return i < position_dofs ? L : options.scalar_scale; };
 
   std::mt19937 rng(options.seed);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   Eigen::VectorXd d(n);
-  for (int i = 0; i < n; ++i) d[i] = L * uniform(rng);
+  for (int i = 0; i < n; ++i) d[i] = scale_of(i) * uniform(rng);
 
   Eigen::VectorXd g, g_step;
   Eigen::SparseMatrix<double> hess;
@@ -166,12 +171,13 @@ DerivativeCheckReport check_derivatives(const Objective& objective, const Eigen:
   double worst = 0.0;
   Eigen::VectorXd xp = x;
   for (int i : coords) {
-    xp[i] = x[i] + step;
+    const double h = options.central_difference_step * scale_of(i);
+    xp[i] = x[i] + h;
     const double ep = objective.value(xp);
-    xp[i] = x[i] - step;
+    xp[i] = x[i] - h;
     const double em = objective.value(xp);
     xp[i] = x[i];
-    worst = std::max(worst, std::abs((ep - em) / (2.0 * step) - g[i]) / gscale);
+    worst = std::max(worst, std::abs((ep - em) / (2.0 * h) - g[i]) / gscale);
   }
   report.central_difference_error = worst;
   report.central_difference_coordinates = static_cast<int>(coords.size());

@@ -29,6 +29,10 @@ struct DerivativeCheckOptions {
   /// Length scale L in metres of the perturbation direction; ≤ 0 means automatic: 2.45·(RMS distance of the
   /// vertices from their centroid)/√#V, about one edge length for a sheet (and for a single element).
   double length_scale = -1.0;
+  /// Scale of the perturbation of a scalar unknown (an edge director, dof_layout.hpp), in its own unit (rad),
+  /// used where positions use the length scale. Default 1: the largest director perturbation is h_max = 0.1 rad,
+  /// well inside the tan form's pole at π/2 from the states the checks use.
+  double scalar_scale = 1.0;
   /// Largest step, as a multiple of the direction (so the largest perturbation is h_max·L). Default 0.1.
   double h_max = 0.1;
   /// Number of steps, 4 per decade. Default 21: five decades, 1e-1 … 1e-6.

@@ -4,11 +4,12 @@
 ///
 /// An element energy `E` is a type with
 ///   - `using Variables = ...;`  one of variables.hpp (AllPositions<N>, EdgeVectorsFromFirst<N>,
-///                                DeformationGradient: linear, y = J q) or of primitives.hpp (HingeAngle,
-///                                RightCauchyGreen: nonlinear, with closed-form derivatives): the stencil size N
-///                                and the reduced variables y;
+///                                DeformationGradient, EdgeVectorsAndScalars: linear, y = J q) or of
+///                                primitives.hpp (HingeAngle, RightCauchyGreen: nonlinear, with closed-form
+///                                derivatives): the stencil — N vertices and M scalar unknowns (M = 0 unless
+///                                the type says kNumScalars) — and the reduced variables y;
 ///   - `struct Params` (per-term constants, SI units) and `struct Rest` (per-element constants from the rest state);
-///   - `static Rest make_rest(const Eigen::Matrix<double, 3N, 1>& rest_stencil, const Params&)`, which throws
+///   - `static Rest make_rest(const Eigen::Matrix<double, 3N + M, 1>& rest_stencil, const Params&)`, which throws
 ///     bendlab::Error for an unusable rest element (the Term adds the element index to the message);
 ///   - `template <class T> static T energy(const Eigen::Matrix<T, K, 1>& y, const Rest&, const Params&)`, the
 ///     energy in joules as a function of the K reduced variables, written by the rules of scalar.hpp.
@@ -28,7 +29,7 @@ namespace bendlab {
 
 template <class E>
 concept ElementEnergy = requires(const typename E::Rest& rest, const typename E::Params& params,
-                                 const Eigen::Matrix<double, 3 * E::Variables::kNumVertices, 1>& q,
+                                 const Eigen::Matrix<double, num_dofs_of<typename E::Variables>(), 1>& q,
                                  const Eigen::Matrix<double, E::Variables::kNumVariables, 1>& y) {
   { E::Variables::kNumVertices } -> std::convertible_to<int>;
   { E::Variables::kNumVariables } -> std::convertible_to<int>;
@@ -40,9 +41,11 @@ concept ElementEnergy = requires(const typename E::Rest& rest, const typename E:
 template <class E>
 struct ElementTraits {
   static constexpr int kNumVertices = E::Variables::kNumVertices;
-  static constexpr int kNumDofs = 3 * kNumVertices;
+  static constexpr int kNumScalars = num_scalars_of<typename E::Variables>();
+  static constexpr int kNumDofs = num_dofs_of<typename E::Variables>();
   static constexpr int kNumVariables = E::Variables::kNumVariables;
-  /// Jet width: padded to a multiple of 4, measured ~2× faster than odd widths (../shared/TOOLCHAIN.md).
+  /// Jet width: padded to a multiple of 4 (Eigen vectorises the derivative part; measured ~2× faster than odd
+  /// widths with this toolchain).
   static constexpr int kJetWidth = (kNumVariables + 3) / 4 * 4;
   using DofVector = Eigen::Matrix<double, kNumDofs, 1>;
   using DofMatrix = Eigen::Matrix<double, kNumDofs, kNumDofs>;
@@ -68,7 +71,8 @@ void project_to_psd(Eigen::Matrix<double, K, K>& h) {
 template <class V>
 concept PrimitiveVariables = requires { typename V::Base; };
 
-/// Value, gradient and (optionally) Hessian of one element, from the stencil DOFs q (3N, metres).
+/// Value, gradient and (optionally) Hessian of one element, from the stencil DOFs q (3N positions in metres, then
+/// the M scalars).
 ///
 /// Linear Variables (variables.hpp): ψ is differentiated in y = J q and pulled back by J. Primitive Variables
 /// (primitives.hpp): q → z = J q (linear) → y = Y(z) (closed-form derivatives) → ψ(y) (AD): ψ is differentiated

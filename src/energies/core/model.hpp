@@ -23,6 +23,10 @@ struct ModelContext {
   /// The quad grid of a rectangle mesh (mesh/generators.hpp, quad_grid_view); null when the mesh has none.
   /// Grid models throw ParameterError when it is null.
   const QuadGrid* grid = nullptr;
+  /// Boundary edges (indices into topology.edges) held by a clamp: position and tangent plane. Only the models
+  /// that can express a clamp on a boundary edge read it (ModelInfo::boundary_clamp, registry.hpp: the director
+  /// shells); null or empty when no boundary edge is clamped.
+  const std::vector<int>* clamped_edges = nullptr;
 };
 
 /// One stencil per interior edge: (v0, v1, v2, v3) as in Hinge (edge v0–v1, apexes v2, v3).

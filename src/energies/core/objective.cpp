@@ -7,23 +7,33 @@
 
 namespace bendlab {
 
-Objective::Objective(int num_vertices) : num_vertices_(num_vertices) {
-  BENDLAB_REQUIRE(num_vertices >= 0, "num_vertices = ", num_vertices, " must be >= 0");
+Objective::Objective(int num_vertices) : Objective(DofLayout{num_vertices, 0}) {}
+
+Objective::Objective(const DofLayout& layout) : layout_(layout) {
+  BENDLAB_REQUIRE(layout.num_vertices >= 0 && layout.num_scalars >= 0, "a layout of ", layout.num_vertices,
+                  " vertices and ", layout.num_scalars, " scalar unknowns: both must be >= 0");
 }
 
 namespace {
-// Every stencil vertex of a term must exist in the objective; `kind` ("term", "force term") names it in the error.
-void require_vertices_in_range(const ElementList& list, const char* kind, const std::string& name, int num_vertices) {
+// Every stencil node of a term must exist in the objective; `kind` ("term", "force term") names it in the error.
+void require_nodes_in_range(const ElementList& list, const char* kind, const std::string& name,
+                            const DofLayout& layout) {
   for (int e = 0; e < list.num_elements; ++e)
     for (int k = 0; k < list.stencil_size; ++k)
-      BENDLAB_REQUIRE(list.element(e)[k] >= 0 && list.element(e)[k] < num_vertices, kind, " `", name, "` element ", e,
-                      " uses vertex ", list.element(e)[k], " but the objective has ", num_vertices, " vertices");
+      BENDLAB_REQUIRE(list.element(e)[k] >= 0 && list.element(e)[k] < layout.num_nodes(), kind, " `", name,
+                      "` element ", e, " uses node ", list.element(e)[k], " but the objective has ",
+                      layout.num_vertices, " vertices and ", layout.num_scalars, " scalar unknowns");
 }
 }  // namespace
 
 TermBase& Objective::add_term(std::unique_ptr<TermBase> term) {
   BENDLAB_REQUIRE(term != nullptr, "term must not be null");
-  require_vertices_in_range(term->elements(), "term", term->name(), num_vertices_);
+  if (const std::optional<DofLayout> wanted = term->scalar_layout())
+    BENDLAB_REQUIRE(*wanted == layout_, "term `", term->name(), "` was built for ", wanted->num_vertices,
+                    " vertices and ", wanted->num_scalars, " scalar unknowns, the objective has ",
+                    layout_.num_vertices, " and ", layout_.num_scalars,
+                    " (build the objective with the model's layout: registry.hpp, objective_layout)");
+  require_nodes_in_range(term->elements(), "term", term->name(), layout_);
   terms_.push_back(std::move(term));
   pattern_.reset();
   return *terms_.back();
@@ -31,7 +41,7 @@ TermBase& Objective::add_term(std::unique_ptr<TermBase> term) {
 
 ForceTermBase& Objective::add_force_term(std::unique_ptr<ForceTermBase> term) {
   BENDLAB_REQUIRE(term != nullptr, "force term must not be null");
-  require_vertices_in_range(term->elements(), "force term", term->name(), num_vertices_);
+  require_nodes_in_range(term->elements(), "force term", term->name(), layout_);
   force_terms_.push_back(std::move(term));
   return *force_terms_.back();
 }
@@ -54,14 +64,19 @@ void Objective::force_jacobian(const Eigen::VectorXd& x, Eigen::VectorXd& f,
 
 void Objective::check_size(const Eigen::VectorXd& x) const {
   BENDLAB_REQUIRE(x.size() == num_dofs(), "DOF vector has ", x.size(), " entries, the objective needs ",
-                  num_dofs(), " (3 per vertex)");
+                  num_dofs(), " (3 per vertex for ", layout_.num_vertices, " vertices, then ", layout_.num_scalars,
+                  " scalar unknowns)");
   // A NaN/Inf position is bad input, not an infeasible state: it is refused here, naming the vertex, instead of
   // surfacing later as an element energy of +inf (which line searches read as "step back") or NaN.
   if (!x.allFinite())
     for (int i = 0; i < x.size(); ++i)
-      if (!std::isfinite(x[i]))
+      if (!std::isfinite(x[i])) {
+        if (i >= layout_.num_position_dofs())
+          throw NumericalError(detail::concat("scalar unknown ", i - layout_.num_position_dofs(),
+                                              " (an edge director) is non-finite (", x[i], "); it must be finite"));
         throw NumericalError(detail::concat("position of vertex ", i / 3, " has a non-finite coordinate (",
                                             "xyz"[i % 3], " = ", x[i], "); every coordinate must be finite"));
+      }
 }
 
 double Objective::value(const Eigen::VectorXd& x) const {
@@ -97,7 +112,7 @@ const HessianPattern& Objective::pattern() const {
   if (!pattern_) {
     std::vector<ElementList> lists;
     for (const auto& term : terms_) lists.push_back(term->elements());
-    pattern_ = std::make_unique<HessianPattern>(num_vertices_, lists);
+    pattern_ = std::make_unique<HessianPattern>(layout_, lists);
     for (const auto& term : terms_) term->bind(*pattern_);
   }
   return *pattern_;

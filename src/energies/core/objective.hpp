@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// An Objective is a sum of terms over one DOF vector x = (x0, y0, z0, x1, …) of 3·#V coordinates in metres:
+/// An Objective is a sum of terms over one DOF vector x laid out by a DofLayout (dof_layout.hpp): the 3·#V vertex
+/// coordinates (x0, y0, z0, x1, …) in metres, then the scalar unknowns (edge directors) if any terms use them:
 /// E(x) = Σ_terms Σ_elements E_e(x). It evaluates the total energy (J), its gradient (J/m) and its sparse Hessian
 /// (J/m²), whose pattern is built once and whose values are written in place.
 /// It may also hold force terms (force_term.hpp: models defined by forces, with no energy). They take no part in
@@ -14,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <bendlab/energies/core/dof_layout.hpp>
 #include <bendlab/energies/core/force_term.hpp>
 #include <bendlab/energies/core/hessian_pattern.hpp>
 #include <bendlab/energies/core/term.hpp>
@@ -22,17 +24,23 @@ namespace bendlab {
 
 class Objective {
  public:
+  /// Over `num_vertices` vertices and no scalar unknowns.
   explicit Objective(int num_vertices);
+  /// Over the unknowns of `layout`.
+  explicit Objective(const DofLayout& layout);
 
-  /// Adds a term (taking ownership) and returns it. Invalidates the Hessian pattern (rebuilt on next use).
+  /// Adds a term (taking ownership) and returns it. Invalidates the Hessian pattern (rebuilt on next use). Throws
+  /// PreconditionError when a node of the term is outside the layout, or the term uses scalars and was built for
+  /// another layout.
   TermBase& add_term(std::unique_ptr<TermBase> term);
 
-  int num_vertices() const { return num_vertices_; }
-  int num_dofs() const { return 3 * num_vertices_; }
+  int num_vertices() const { return layout_.num_vertices; }
+  int num_dofs() const { return layout_.num_dofs(); }
+  const DofLayout& layout() const { return layout_; }
   const std::vector<std::unique_ptr<TermBase>>& terms() const { return terms_; }
 
   /// E(x) in J. x must have num_dofs() finite entries: every evaluation throws PreconditionError for a wrong size
-  /// and NumericalError, naming the vertex, for a NaN/Inf coordinate.
+  /// and NumericalError, naming the vertex (or scalar unknown), for a NaN/Inf entry.
   double value(const Eigen::VectorXd& x) const;
   /// Energy of each term at x, in the order the terms were added.
   std::vector<double> term_values(const Eigen::VectorXd& x) const;
@@ -51,9 +59,9 @@ class Objective {
   const std::vector<std::unique_ptr<ForceTermBase>>& force_terms() const { return force_terms_; }
   /// True when the objective has force terms: then it is not conservative and has no energy to minimise.
   bool has_forces() const { return !force_terms_.empty(); }
-  /// Writes the force-term forces f(x) (N per DOF, 3·#V; zero without force terms) to f (resized).
+  /// Writes the force-term forces f(x) (N per DOF, num_dofs(); zero without force terms) to f (resized).
   void forces(const Eigen::VectorXd& x, Eigen::VectorXd& f) const;
-  /// Writes f(x) to f and its Jacobian ∂f/∂x (N/m, 3·#V square, non-symmetric) to jacobian.
+  /// Writes f(x) to f and its Jacobian ∂f/∂x (N/m, num_dofs() square, non-symmetric) to jacobian.
   void force_jacobian(const Eigen::VectorXd& x, Eigen::VectorXd& f, Eigen::SparseMatrix<double>& jacobian) const;
 
   /// The Hessian's sparsity pattern, built on first use after the last add_term (not thread-safe).
@@ -62,7 +70,7 @@ class Objective {
  private:
   void check_size(const Eigen::VectorXd& x) const;
 
-  int num_vertices_;
+  DofLayout layout_;
   std::vector<std::unique_ptr<TermBase>> terms_;
   std::vector<std::unique_ptr<ForceTermBase>> force_terms_;
   mutable std::unique_ptr<HessianPattern> pattern_;

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Reduced variables of an element energy: a constant linear map y = J q from the stencil's 3N position DOFs q
-/// to the few variables y that the energy really depends on. The core differentiates the energy ψ(y) in the
+/// Reduced variables of an element energy: a constant linear map y = J q from the stencil's DOFs q — 3N position
+/// DOFs of its N vertices, then M scalar unknowns (edge directors, dof_layout.hpp) when the type has
+/// `kNumScalars = M` — to the few variables y that the energy really depends on. The core differentiates the energy ψ(y) in the
 /// small space and forms g = Jᵀ∇ψ, H = Jᵀ∇²ψ J; PSD projection then acts on ∇²ψ, and Jᵀ P J is PSD by
 /// construction. An energy names one of these types as its `Variables`.
 ///
@@ -18,6 +19,22 @@
 #include <Eigen/Core>
 
 namespace bendlab {
+
+/// M, the number of scalar unknowns in a Variables type's stencil (0 unless it declares kNumScalars).
+template <class V>
+constexpr int num_scalars_of() {
+  if constexpr (requires { V::kNumScalars; }) {
+    return V::kNumScalars;
+  } else {
+    return 0;
+  }
+}
+
+/// 3N + M: the stencil DOFs of a Variables type.
+template <class V>
+constexpr int num_dofs_of() {
+  return 3 * V::kNumVertices + num_scalars_of<V>();
+}
 
 /// All 3N stencil coordinates, y = q (J = I). For energies that depend on absolute positions (gravity,
 /// obstacles) or that have no cheaper description.
@@ -161,9 +178,64 @@ struct DeformationGradient {
   }
 };
 
+/// Edge vectors from the first vertex and M scalar unknowns, y = (x1 − x0, …, x_{N−1} − x0, s0, …, s_{M−1}):
+/// 3(N−1) + M variables, for energies of N vertices and M edge directors (bending/kl_director.hpp). Translation
+/// invariant in the positions by construction; the scalars pass through unchanged.
+template <int N, int M>
+struct EdgeVectorsAndScalars {
+  static constexpr int kNumVertices = N;
+  static constexpr int kNumScalars = M;
+  static constexpr int kNumPositionVariables = 3 * (N - 1);
+  static constexpr int kNumVariables = kNumPositionVariables + M;
+  static constexpr int kNumDofs = 3 * N + M;
+  static constexpr bool kIsIdentity = false;
+  using Positions = EdgeVectorsFromFirst<N>;
+
+  template <class Rest>
+  static Eigen::Matrix<double, kNumVariables, kNumDofs> jacobian(const Rest& rest) {
+    Eigen::Matrix<double, kNumVariables, kNumDofs> j = Eigen::Matrix<double, kNumVariables, kNumDofs>::Zero();
+    j.template topLeftCorner<kNumPositionVariables, 3 * N>() = Positions::jacobian(rest);
+    j.template bottomRightCorner<M, M>().setIdentity();
+    return j;
+  }
+
+  template <class Rest>
+  static Eigen::Matrix<double, kNumVariables, 1> reduce(const Rest& rest, const Eigen::Matrix<double, kNumDofs, 1>& q) {
+    Eigen::Matrix<double, kNumVariables, 1> y;
+    y.template head<kNumPositionVariables>() = Positions::reduce(rest, q.template head<3 * N>());
+    y.template tail<M>() = q.template tail<M>();
+    return y;
+  }
+
+  template <class Rest>
+  static Eigen::Matrix<double, kNumDofs, 1> pull_back_gradient(const Rest& rest,
+                                                               const Eigen::Matrix<double, kNumVariables, 1>& gy) {
+    Eigen::Matrix<double, kNumDofs, 1> g;
+    g.template head<3 * N>() = Positions::pull_back_gradient(rest, gy.template head<kNumPositionVariables>());
+    g.template tail<M>() = gy.template tail<M>();
+    return g;
+  }
+
+  /// [Jpᵀ Hpp Jp, Jpᵀ Hps; Hsp Jp, Hss] with Jp the edge-vector map: exactly symmetric for a symmetric Hy.
+  template <class Rest>
+  static void pull_back_hessian(const Rest& rest, const Eigen::Matrix<double, kNumVariables, kNumVariables>& hy,
+                                Eigen::Matrix<double, kNumDofs, kNumDofs>& h) {
+    Eigen::Matrix<double, 3 * N, 3 * N> hpp;
+    Positions::pull_back_hessian(rest, hy.template topLeftCorner<kNumPositionVariables, kNumPositionVariables>(), hpp);
+    h.template topLeftCorner<3 * N, 3 * N>() = hpp;
+    for (int k = 0; k < M; ++k) {
+      const Eigen::Matrix<double, 3 * N, 1> column =
+          Positions::pull_back_gradient(rest, hy.template block<kNumPositionVariables, 1>(0, kNumPositionVariables + k));
+      h.template block<3 * N, 1>(0, 3 * N + k) = column;
+      h.template block<1, 3 * N>(3 * N + k, 0) = column.transpose();
+    }
+    h.template bottomRightCorner<M, M>() = hy.template bottomRightCorner<M, M>();
+  }
+};
+
 /// y = J q for a linear Variables type L (any of the above): its structured `reduce` when it has one.
 template <class L, class Rest>
-Eigen::Matrix<double, L::kNumVariables, 1> reduce_linear(const Eigen::Matrix<double, 3 * L::kNumVertices, 1>& q,
+Eigen::Matrix<double, L::kNumVariables, 1> reduce_linear(const Eigen::Matrix<double, num_dofs_of<L>(), 1>& q,
                                                          const Rest& rest) {
   if constexpr (L::kIsIdentity) {
     return q;
@@ -176,7 +248,7 @@ Eigen::Matrix<double, L::kNumVariables, 1> reduce_linear(const Eigen::Matrix<dou
 
 /// Jᵀ gy for a linear Variables type L: its structured pull-back when it has one, the dense product otherwise.
 template <class L, class Rest>
-Eigen::Matrix<double, 3 * L::kNumVertices, 1> pull_back_gradient_linear(
+Eigen::Matrix<double, num_dofs_of<L>(), 1> pull_back_gradient_linear(
     const Rest& rest, const Eigen::Matrix<double, L::kNumVariables, 1>& gy) {
   if constexpr (L::kIsIdentity) {
     return gy;
@@ -190,7 +262,7 @@ Eigen::Matrix<double, 3 * L::kNumVertices, 1> pull_back_gradient_linear(
 /// H = Jᵀ Hy J for a linear Variables type L, exactly symmetric for a symmetric Hy.
 template <class L, class Rest>
 void pull_back_hessian_linear(const Rest& rest, const Eigen::Matrix<double, L::kNumVariables, L::kNumVariables>& hy,
-                              Eigen::Matrix<double, 3 * L::kNumVertices, 3 * L::kNumVertices>& h) {
+                              Eigen::Matrix<double, num_dofs_of<L>(), num_dofs_of<L>()>& h) {
   if constexpr (L::kIsIdentity) {
     h = hy;
   } else if constexpr (requires { L::pull_back_hessian(rest, hy, h); }) {

@@ -1,0 +1,354 @@
+#include <bendlab/energies/bending/kl_director.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+
+#include <bendlab/energies/calibration.hpp>
+#include <bendlab/energies/registry.hpp>
+#include <bendlab/mesh/generators.hpp>
+#include <bendlab/mesh/topology.hpp>
+#include <bendlab/solvers/dof_map.hpp>
+#include <bendlab/solvers/edge_unknowns.hpp>
+#include <bendlab/solvers/energy_function.hpp>
+#include <bendlab/solvers/newton.hpp>
+#include <bendlab/solvers/time_integrator.hpp>
+
+#include "test_support.hpp"
+
+using namespace bendlab;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kL = 0.01;  // patch size, m
+
+KLMidedge::Params params(double nu = 0.3) {
+  Material m;
+  m.poisson_ratio = nu;
+  return KLMidedge::Params::from(m);
+}
+
+// The face q0 = (0,0,0), q1 = (ℓ,0,0), q2 = (0.3ℓ,0.9ℓ,0) and, across edge k, the point reflection of q_k
+// through the edge midpoint moved by 0.1ℓ along the edge, turned about the edge by fold[k] (as in
+// kl_midedge.cpp's tests): 18 position DOFs.
+Eigen::VectorXd patch(const Eigen::Vector3d& fold) {
+  const Eigen::Vector3d q[3] = {{0, 0, 0}, {kL, 0, 0}, {0.3 * kL, 0.9 * kL, 0}};
+  Eigen::VectorXd x(18);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d a = q[(k + 1) % 3], b = q[(k + 2) % 3];
+    const Eigen::Vector3d t = (b - a).normalized();
+    const Eigen::Vector3d p = a + b - q[k] + 0.1 * kL * t;
+    x.segment<3>(3 * k) = q[k];
+    x.segment<3>(9 + 3 * k) = a + Eigen::AngleAxisd(fold[k], t) * (p - a);
+  }
+  return x;
+}
+
+// One director face over 6 vertices and 3 scalars (layout {6, 3}); `boundary` edges have no neighbour.
+template <class Model>
+Objective single_face(const Eigen::VectorXd& rest_positions, const KLMidedge::Params& p,
+                      std::array<bool, 3> boundary = {false, false, false},
+                      std::array<double, 3> sign = {1.0, -1.0, 1.0}) {
+  const DofLayout layout{6, 3};
+  Objective objective(layout);
+  std::array<typename Model::Edge, 3> kind;
+  for (int k = 0; k < 3; ++k) kind[k] = boundary[k] ? Model::Edge::Free : Model::Edge::Interior;
+  std::vector<typename Model::Rest> rests{Model::make_rest(rest_positions, p, kind, sign)};
+  objective.add_term(std::make_unique<Term<Model>>(
+      "element", std::vector{std::array<int, 9>{0, 1, 2, 3, 4, 5, 0, 1, 2}}, std::move(rests), layout, p));
+  return objective;
+}
+
+// Positions `x` (18) with directors `phi` appended.
+Eigen::VectorXd with_directors(const Eigen::VectorXd& x, const Eigen::Vector3d& phi) {
+  Eigen::VectorXd y(21);
+  y << x, phi;
+  return y;
+}
+
+// A rigid motion of the positions block of a director state; the directors (angles relative to the faces) stay.
+Eigen::VectorXd rigid_motion(const Eigen::VectorXd& x, int num_vertices, const Eigen::Matrix3d& r,
+                             const Eigen::Vector3d& t) {
+  Eigen::VectorXd y = x;
+  for (int v = 0; v < num_vertices; ++v) y.segment<3>(3 * v) = r * x.segment<3>(3 * v) + t;
+  return y;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("KL-director: derivatives pass the Taylor tests", "[energies][bending][director]", KLDirectorTan,
+                   KLDirectorSin) {
+  std::mt19937 rng(1);
+  SECTION("generic: curved rest, random deformed states and directors") {
+    const Eigen::VectorXd rest = test::perturbed(patch({0.2, -0.1, 0.3}), 1e-3, rng);
+    const Objective objective = single_face<TestType>(rest, params());
+    for (int trial = 0; trial < 4; ++trial)
+      test::require_derivatives_pass(
+          objective, with_directors(test::perturbed(rest, 2e-3, rng), 0.2 * Eigen::Vector3d::Random()));
+  }
+  SECTION("flat: theta = 0 on every edge, directors 0") {
+    const Objective objective = single_face<TestType>(patch(Eigen::Vector3d::Zero()), params());
+    test::require_derivatives_pass(objective, with_directors(patch(Eigen::Vector3d::Zero()), Eigen::Vector3d::Zero()));
+  }
+  SECTION("folded: |theta/2 + phi| up to 1.2 rad") {
+    // tan has its pole at π/2: steps stay well inside it (h_max = 0.01 of the patch size and of the angles).
+    DerivativeCheckOptions options;
+    options.h_max = 0.01;
+    const Objective objective = single_face<TestType>(patch(Eigen::Vector3d::Zero()), params());
+    test::require_derivatives_pass(objective, with_directors(patch({2.0, -2.0, 1.0}), {0.2, 0.2, -0.3}), options);
+  }
+  SECTION("boundary face: directors of boundary edges act alone") {
+    const Eigen::VectorXd rest = test::perturbed(patch({0.1, 0.2, -0.2}), 1e-3, rng);
+    const Objective objective = single_face<TestType>(rest, params(), {false, true, true});
+    test::require_derivatives_pass(objective, with_directors(test::perturbed(rest, 2e-3, rng), {0.1, -0.2, 0.3}));
+  }
+}
+
+TEST_CASE("KL-director: the registered models pass the derivative check on a sheet", "[energies][bending][director]") {
+  for (const char* id : {"KL-director-tan", "KL-director-sin"}) {
+    const TriangleMesh sheet = calibration_sheet("jittered", 4);
+    const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
+    const Objective objective = make_objective(ModelContext{sheet, topology, Material{}}, {id});
+    REQUIRE(objective.layout() == DofLayout{sheet.num_vertices(), static_cast<int>(topology.edges.size())});
+    std::mt19937 rng(4);
+    Eigen::VectorXd x = objective.layout().with_zero_scalars(
+        as_dof_vector(roll_onto_cylinder(sheet.V, 2.0, 0.3)));
+    x = test::perturbed(x, 0.02, rng);  // positions by 2 cm on a 1 m sheet of 25 cm cells, directors by 0.02 rad
+    INFO(id);
+    test::require_derivatives_pass(objective, x);
+  }
+}
+
+TEMPLATE_TEST_CASE("KL-director: rigid-motion invariance and zero energy at rest", "[energies][bending][director]",
+                   KLDirectorTan, KLDirectorSin) {
+  std::mt19937 rng(2);
+  const Eigen::VectorXd rest = patch({0.3, -0.2, 0.5});
+  for (const std::array<bool, 3> boundary : {std::array{false, false, false}, std::array{true, false, true}}) {
+    const Objective objective = single_face<TestType>(rest, params(), boundary);
+    CHECK(objective.value(with_directors(rest, Eigen::Vector3d::Zero())) == 0.0);
+    const Eigen::VectorXd x = with_directors(test::perturbed(rest, 2e-3, rng), {0.1, -0.05, 0.2});
+    const double e0 = objective.value(x);
+    REQUIRE(e0 > 0.0);
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd y = rigid_motion(x, 6, test::random_rotation(rng), Eigen::Vector3d::Random());
+      CHECK(std::abs(objective.value(y) - e0) <= 1e-12 * e0);  // a few ulps per operation, as test_support.hpp
+    }
+    // No net force and no net torque from the positions' gradient (the directors are rotation invariant).
+    Eigen::VectorXd g;
+    objective.gradient(x, g);
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+    double scale = 0.0;
+    for (int v = 0; v < 6; ++v) {
+      force += g.segment<3>(3 * v);
+      torque += x.segment<3>(3 * v).cross(g.segment<3>(3 * v));
+      scale += x.segment<3>(3 * v).norm() * g.segment<3>(3 * v).norm();
+    }
+    CHECK(force.norm() <= 1e-12 * g.head<18>().cwiseAbs().sum());
+    CHECK(torque.norm() <= 1e-12 * scale);
+  }
+}
+
+TEST_CASE("KL-director-sin with zero directors is KL-midedge on an interior face", "[energies][bending][director]") {
+  // The same c_i = 2 h_i sin(θ_i/2) and the same K: the two models differ only by the director unknowns, so at
+  // φ = 0 their energies agree to round-off (a different code path: KL-midedge's own term).
+  std::mt19937 rng(5);
+  const Eigen::VectorXd rest = test::perturbed(patch({0.2, -0.1, 0.3}), 1e-3, rng);
+  const Objective director = single_face<KLDirectorSin>(rest, params());
+  const Objective midedge = test::single_element_objective<KLMidedge>(rest, params());
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd x = test::perturbed(rest, 2e-3, rng);
+    const double expected = midedge.value(x);
+    CHECK(director.value(with_directors(x, Eigen::Vector3d::Zero())) == Approx(expected).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("KL-director: a director turns the mid-edge normal about its edge", "[energies][bending][director]") {
+  // Flat rest, flat state: c_i = 2 h_i f(σ_i φ_i), so one director alone gives δ = (0, 2 h_1 f(σ_1 φ), 0) and
+  // W = ½ K_11 δ_1² — K_11 from the isotropic formula written out here (Ā D [ν (tr Ī⁻¹B_1)² + (1−ν) tr (Ī⁻¹B_1)²],
+  // B_1 = e_1 e_1ᵀ in the basis a1, a2), h_1 the height of q1 above edge 1 (q2 − q0).
+  const Eigen::VectorXd flat = patch(Eigen::Vector3d::Zero());
+  const KLMidedge::Params p = params(0.3);
+  Eigen::Matrix2d metric;
+  metric << kL * kL, 0.3 * kL * kL, 0.3 * kL * kL, (0.09 + 0.81) * kL * kL;
+  Eigen::Matrix2d b1 = Eigen::Matrix2d::Zero();
+  b1(0, 0) = 1.0;
+  const Eigen::Matrix2d m = metric.inverse() * b1;
+  const double area = 0.5 * 0.9 * kL * kL;
+  const double k11 = area * p.bending_stiffness * (0.3 * m.trace() * m.trace() + 0.7 * (m * m).trace());
+  const double h1 = 0.9 * kL * kL / std::hypot(0.3 * kL, 0.9 * kL);  // 2·area / |q2 − q0|
+  const double phi = 0.1;
+  const Eigen::VectorXd x = with_directors(flat, {0.0, phi, 0.0});
+  // sign[1] = −1 (single_face's default): f(−φ) = −f(φ), δ² the same.
+  CHECK(single_face<KLDirectorTan>(flat, p).value(x) ==
+        Approx(0.5 * k11 * std::pow(2.0 * h1 * std::tan(phi), 2)).epsilon(1e-12));
+  CHECK(single_face<KLDirectorSin>(flat, p).value(x) ==
+        Approx(0.5 * k11 * std::pow(2.0 * h1 * std::sin(phi), 2)).epsilon(1e-12));
+}
+
+namespace {
+
+struct CylinderResult {
+  double interior_ratio;  // energy of the faces of the central square over D/(2R²)·their area
+  double total_ratio;     // whole sheet over D/(2R²)·1 m²
+  double max_director;    // max |φ| (rad)
+};
+
+// A 1 m sheet of `pattern` with n cells per side rolled onto the cylinder of radius R = 0.5 m along x, positions
+// exact, directors minimised with the positions held (boundary directors held at 0 when `hold_boundary`).
+CylinderResult rolled_cylinder(const char* id, const char* pattern, int n, bool hold_boundary) {
+  constexpr double kRadius = 0.5;
+  const TriangleMesh sheet = calibration_sheet(pattern, n);
+  const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
+  const Material material;
+  const Objective objective = make_objective(ModelContext{sheet, topology, material}, {id});
+  Eigen::VectorXd x =
+      objective.layout().with_zero_scalars(as_dof_vector(roll_onto_cylinder(sheet.V, kRadius, 0.0)));
+  const std::vector<int> held = hold_boundary ? topology.boundary_edges : std::vector<int>{};
+  const SolverSummary summary = minimise_scalar_unknowns(objective, x, held);
+  INFO(summary.report());
+  REQUIRE(summary.converged());
+  const Eigen::VectorXd energies = objective.terms().front()->element_values(x);
+  const double density = 0.5 * material.bending_stiffness() / (kRadius * kRadius);
+  double interior = 0.0, interior_area = 0.0, total = 0.0;
+  for (int f = 0; f < sheet.num_faces(); ++f) {
+    Eigen::RowVector3d c = Eigen::RowVector3d::Zero();
+    for (int k = 0; k < 3; ++k) c += sheet.V.row(sheet.F(f, k)) / 3.0;
+    total += energies[f];
+    if ((c.head<2>().array() - 0.5).abs().maxCoeff() > 0.25) continue;
+    const Eigen::Vector3d u = (sheet.V.row(sheet.F(f, 1)) - sheet.V.row(sheet.F(f, 0))).transpose();
+    const Eigen::Vector3d w = (sheet.V.row(sheet.F(f, 2)) - sheet.V.row(sheet.F(f, 0))).transpose();
+    interior_area += 0.5 * u.cross(w).norm();
+    interior += energies[f];
+  }
+  return {interior / (density * interior_area), total / density,
+          objective.layout().scalars(x).cwiseAbs().maxCoeff()};
+}
+
+}  // namespace
+
+TEST_CASE("KL-director: the rolled cylinder converges to Kirchhoff at second order on every pattern",
+          "[energies][bending][director][convergence]") {
+  // Kirchhoff: a cylinder of radius R has the density D/(2R²) (κ1 = 1/R, κ2 = 0), in any orientation, with no
+  // calibration constant. KL-midedge reaches it only on translation-invariant lattices (1.65× on criss-cross);
+  // with the directors minimised the interior density converges at O(h²) on every pattern. Asserted: the interior
+  // error falls by at least 2^1.5 from n = 16 to 32 (an observed order ≥ 1.5; second order gives 4), and is below
+  // 1e-3 at n = 32 (libshell's same formula: 8e-5 criss-cross, 4e-4 jittered at N = 32). The optimal directors
+  // are a real O(h) correction on the irregular patterns (max |φ|·n of order 1), not round-off.
+  for (const char* id : {"KL-director-tan", "KL-director-sin"})
+    for (const char* pattern : {"regular", "alternating", "criss-cross", "jittered", "equilateral"}) {
+      const CylinderResult r16 = rolled_cylinder(id, pattern, 16, true);
+      const CylinderResult r32 = rolled_cylinder(id, pattern, 32, true);
+      const double e16 = std::abs(r16.interior_ratio - 1.0), e32 = std::abs(r32.interior_ratio - 1.0);
+      INFO(id << " on " << pattern << ": interior ratio " << r16.interior_ratio << " (n = 16), " << r32.interior_ratio
+              << " (n = 32); max |phi| " << r16.max_director << ", " << r32.max_director);
+      CHECK(e32 < 1e-3);
+      CHECK((e32 <= e16 / std::pow(2.0, 1.5) || e32 < 1e-9));  // exact on lattices where the error is round-off
+    }
+}
+
+TEST_CASE("KL-director: the whole rolled sheet converges at first order with held boundary directors",
+          "[energies][bending][director][convergence]") {
+  // With the boundary directors held at 0 (the mid-edge normal of a boundary edge = its face's normal) the edges
+  // at the rolled ends carry c = 0 where the cylinder has κ_nn = 1/R: the boundary strip, one cell wide, has an
+  // O(1) relative error, so the whole-sheet ratio tends to 1 at first order in h (measured: criss-cross 0.9943,
+  // 0.9974; jittered 0.926, 0.961 at n = 16, 32). Asserted: the error at n = 32 is at most 0.6 of that at n = 16
+  // (first order gives 0.5), and below 1 % on criss-cross, 5 % on jittered.
+  for (const auto& [pattern, bound] : {std::pair{"criss-cross", 0.01}, std::pair{"jittered", 0.05}}) {
+    const CylinderResult r16 = rolled_cylinder("KL-director-tan", pattern, 16, true);
+    const CylinderResult r32 = rolled_cylinder("KL-director-tan", pattern, 32, true);
+    INFO(pattern << ": total ratio " << r16.total_ratio << ", " << r32.total_ratio);
+    CHECK(std::abs(r32.total_ratio - 1.0) < bound);
+    CHECK(std::abs(r32.total_ratio - 1.0) <= 0.6 * std::abs(r16.total_ratio - 1.0));
+  }
+}
+
+TEST_CASE("KL-director: free boundary directors are moment free", "[energies][bending][director]") {
+  // Free boundary directors minimise the energy further: the rolled sheet with free directors has less energy than
+  // with held ones (a free edge cannot carry the clamp's moment), and its interior still converges.
+  const CylinderResult held = rolled_cylinder("KL-director-tan", "criss-cross", 16, true);
+  const CylinderResult free = rolled_cylinder("KL-director-tan", "criss-cross", 16, false);
+  INFO("held " << held.total_ratio << ", free " << free.total_ratio);
+  CHECK(free.total_ratio < held.total_ratio);
+  CHECK(std::abs(free.interior_ratio - 1.0) < 1e-2);
+}
+
+namespace {
+
+// Relative tip-deflection error of a cantilever plate strip (L = 1 m along x, width 0.25 m, n cells along x and
+// n/4 across) clamped along x = 0 by ONE row of vertices with its boundary directors clamped, under a small
+// uniform load q, against the beam solution w(L) = qL⁴/(8D) per unit width (ν = 0: the strip bends like a beam
+// of EI = D·width, no anticlastic coupling). q is chosen so that w/L = 1e-4: the geometric nonlinearity is
+// O((w/L)²) = 1e-8, far below the discretisation error.
+double cantilever_tip_error(const char* pattern, int n) {
+  const double length = 1.0, width = 0.25;
+  const TriangleMesh sheet = make_rectangle(length, width, n, n / 4, pattern_from_string(pattern), 0.25, 7);
+  const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
+  Material material;
+  material.poisson_ratio = 0.0;
+  const double d = material.bending_stiffness();
+  const double q = 1e-4 * 8.0 * d / std::pow(length, 3);  // N/m²: w(L) = 1e-4 m
+  std::vector<int> held_vertices, clamped_edges;
+  for (int v = 0; v < sheet.num_vertices(); ++v)
+    if (sheet.V(v, 0) == 0.0) held_vertices.push_back(v);
+  for (int e : topology.boundary_edges)
+    if (sheet.V(topology.edges[e][0], 0) == 0.0 && sheet.V(topology.edges[e][1], 0) == 0.0) clamped_edges.push_back(e);
+  REQUIRE(clamped_edges.size() == static_cast<std::size_t>(n / 4));
+  const ModelContext context{sheet, topology, material, nullptr, &clamped_edges};
+  const Objective objective = make_objective(context, {"stvk", "KL-director-tan"});
+  const DofLayout& layout = objective.layout();
+  std::vector<int> fixed = vertex_dofs(held_vertices);
+  for (int e : clamped_edges) fixed.push_back(layout.num_position_dofs() + e);
+  const DofMap dofs(layout.num_dofs(), fixed);
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.num_dofs());
+  const Eigen::VectorXd area = lumped_masses(sheet, 1.0);  // 3 entries per vertex: its lumped area (m²)
+  for (int v = 0; v < sheet.num_vertices(); ++v) load[3 * v + 2] = -q * area[3 * v];
+  const ObjectiveFunction base(objective);
+  const LoadScaledFunction loaded(base, load);
+  Eigen::VectorXd x = layout.with_zero_scalars(as_dof_vector(sheet.V));
+  SolverOptions options;
+  options.gradient_tolerance = 1e-10;
+  const SolverSummary summary = newton_solve(loaded, dofs, x, options);
+  INFO(summary.report());
+  REQUIRE(summary.converged());
+  double tip = 0.0;
+  int count = 0;
+  for (int v = 0; v < sheet.num_vertices(); ++v)
+    if (sheet.V(v, 0) == length) {
+      tip += x[3 * v + 2];
+      ++count;
+    }
+  const double expected = -q * std::pow(length, 4) / (8.0 * d);
+  return (tip / count - expected) / std::abs(expected);
+}
+
+}  // namespace
+
+TEST_CASE("KL-director: a plate strip clamped by one row converges to the beam at second order",
+          "[energies][bending][director][convergence]") {
+  // The two-row hold of the position-only models converges at first order (the clamp line is ill-defined by half
+  // a cell); the director clamp holds the tangent plane on the boundary itself. Asserted: the error falls by at
+  // least 2^1.5 from n = 16 to 32 on the regular, criss-cross and jittered patterns (observed order ≥ 1.5), and is
+  // below 0.5 % at n = 32.
+  for (const char* pattern : {"regular", "criss-cross", "jittered"}) {
+    const double e16 = cantilever_tip_error(pattern, 16), e32 = cantilever_tip_error(pattern, 32);
+    INFO(pattern << ": tip error " << e16 << " (n = 16), " << e32 << " (n = 32)");
+    CHECK(std::abs(e32) < 5e-3);
+    CHECK(std::abs(e32) <= std::abs(e16) / std::pow(2.0, 1.5));
+  }
+}
+
+TEST_CASE("KL-director: bad input is a clear error", "[energies][bending][director]") {
+  Eigen::VectorXd degenerate = patch(Eigen::Vector3d::Zero());
+  degenerate.segment<3>(6) = 0.5 * degenerate.segment<3>(3);  // q2 on the edge q0-q1
+  CHECK_THROWS_WITH(single_face<KLDirectorTan>(degenerate, params()), Catch::Contains("degenerate"));
+  // A director term cannot join an objective of positions only: the layouts differ.
+  const TriangleMesh sheet = calibration_sheet("regular", 2);
+  const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
+  Objective positions_only(sheet.num_vertices());
+  CHECK_THROWS_WITH(positions_only.add_term(find_model("KL-director-tan").make(ModelContext{sheet, topology, Material{}})),
+                    Catch::Contains("scalar unknowns") && Catch::Contains("objective_layout"));
+}
