@@ -7,6 +7,8 @@ add_library(bendlab_mesh
   vtk_writer.cpp
   curvature.cpp
   deformation_transfer.cpp
+  delaunay.cpp
+  unstructured.cpp
 )
 target_link_libraries(bendlab_mesh PUBLIC bendlab_options)
 target_link_libraries(bendlab_mesh PRIVATE tinyobjloader::tinyobjloader_double)

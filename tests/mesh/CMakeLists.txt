@@ -7,5 +7,6 @@ bendlab_add_test_binary(test_mesh
   vtk_writer.cpp
   curvature.cpp
   deformation_transfer.cpp
+  unstructured.cpp
 )
 target_link_libraries(test_mesh PRIVATE bendlab_mesh)

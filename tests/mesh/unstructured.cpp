@@ -1,0 +1,339 @@
+#include <bendlab/mesh/unstructured.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include <bendlab/common/error.hpp>
+#include <bendlab/mesh/detail/delaunay.hpp>
+#include <bendlab/mesh/topology.hpp>
+#include <bendlab/mesh/validate.hpp>
+
+#include "test_support.hpp"
+
+using namespace bendlab;
+using Catch::Matchers::Contains;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Triangle shape statistics computed from the edge lengths (independently of the generator).
+struct Quality {
+  double min_angle_degrees = 180.0;
+  std::vector<double> aspect;  // longest edge / (2√3 · inradius): 1 for equilateral, sorted ascending
+  double mean_edge = 0.0;
+};
+
+Quality quality(const TriangleMesh& m) {
+  Quality q;
+  std::set<std::pair<int, int>> edges;
+  double edge_sum = 0.0;
+  for (int f = 0; f < m.num_faces(); ++f) {
+    double l[3];
+    for (int k = 0; k < 3; ++k) l[k] = (m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, (k + 2) % 3))).norm();
+    for (int k = 0; k < 3; ++k) {
+      const double b = l[(k + 1) % 3], c = l[(k + 2) % 3];
+      q.min_angle_degrees =
+          std::min(q.min_angle_degrees, std::acos((b * b + c * c - l[k] * l[k]) / (2 * b * c)) * 180.0 / kPi);
+      const int u = m.F(f, (k + 1) % 3), v = m.F(f, (k + 2) % 3);
+      if (edges.insert({std::min(u, v), std::max(u, v)}).second) edge_sum += l[k];
+    }
+    const double area = 0.5 * test::face_normal(m, f).norm(), inradius = 2.0 * area / (l[0] + l[1] + l[2]);
+    q.aspect.push_back(std::max({l[0], l[1], l[2]}) / (2.0 * std::sqrt(3.0) * inradius));
+  }
+  std::sort(q.aspect.begin(), q.aspect.end());
+  q.mean_edge = edge_sum / static_cast<double>(edges.size());
+  return q;
+}
+
+double percentile(const std::vector<double>& sorted, double p) {
+  return sorted[static_cast<std::size_t>(p * static_cast<double>(sorted.size() - 1))];
+}
+
+// Every face counter-clockwise (normal +z) in the z = 0 plane.
+void require_flat_and_up(const TriangleMesh& m) {
+  REQUIRE(m.V.col(2).cwiseAbs().maxCoeff() == 0.0);
+  for (int f = 0; f < m.num_faces(); ++f) REQUIRE(test::face_normal(m, f).z() > 0.0);
+}
+
+// No vertex strictly inside any face's circumcircle (beyond rounding): the Delaunay property, brute force.
+bool is_delaunay(const TriangleMesh& m, double tolerance) {
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const Eigen::Vector2d a = m.V.row(m.F(f, 0)).head<2>(), b = m.V.row(m.F(f, 1)).head<2>(),
+                          c = m.V.row(m.F(f, 2)).head<2>();
+    const double d = 2.0 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
+    const Eigen::Vector2d center((a.squaredNorm() * (b.y() - c.y()) + b.squaredNorm() * (c.y() - a.y()) +
+                                  c.squaredNorm() * (a.y() - b.y())) / d,
+                                 (a.squaredNorm() * (c.x() - b.x()) + b.squaredNorm() * (a.x() - c.x()) +
+                                  c.squaredNorm() * (b.x() - a.x())) / d);
+    const double r = (a - center).norm();
+    for (int v = 0; v < m.num_vertices(); ++v)
+      if ((m.V.row(v).head<2>().transpose() - center).norm() < r * (1.0 - tolerance)) return false;
+  }
+  return true;
+}
+
+// Valence (number of neighbours) of every interior vertex.
+std::map<int, int> interior_valence_histogram(const TriangleMesh& m) {
+  const MeshTopology topo = build_topology(m.F, m.num_vertices());
+  std::vector<int> valence(m.num_vertices(), 0);
+  std::set<std::pair<int, int>> edges;
+  for (int f = 0; f < m.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int u = m.F(f, k), v = m.F(f, (k + 1) % 3);
+      if (edges.insert({std::min(u, v), std::max(u, v)}).second) ++valence[u], ++valence[v];
+    }
+  std::map<int, int> histogram;
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (!topo.is_boundary_vertex[v]) ++histogram[valence[v]];
+  return histogram;
+}
+
+const std::vector<int>& only_loop(const MeshTopology& topo) {
+  REQUIRE(topo.boundary_loops.size() == 1);
+  return topo.boundary_loops[0];
+}
+
+}  // namespace
+
+TEST_CASE("delaunay_in_convex_polygon triangulates a cocircular grid deterministically", "[mesh]") {
+  // A 4 × 4 square of boundary points around a 3 × 3 grid: every grid cell is a square, whose four corners are
+  // cocircular, so each cell's diagonal is a tie that only the exact predicate and the insertion order decide.
+  detail::Points2 P(12 + 9, 2);
+  int row = 0;
+  for (int i = 0; i < 4; ++i) P.row(row++) << i, 0;
+  for (int j = 0; j < 4; ++j) P.row(row++) << 4, j;
+  for (int i = 4; i > 0; --i) P.row(row++) << i, 4;
+  for (int j = 4; j > 0; --j) P.row(row++) << 0, j;
+  REQUIRE(row == 16);
+  P.conservativeResize(16 + 9, 2);
+  for (int j = 1; j <= 3; ++j)
+    for (int i = 1; i <= 3; ++i) P.row(row++) << i, j;
+  const Faces F = detail::delaunay_in_convex_polygon(P, 16);
+  TriangleMesh m{Positions::Zero(P.rows(), 3), F};
+  m.V.leftCols(2) = P;
+  REQUIRE_NOTHROW(validate_mesh(m));
+  REQUIRE(m.num_faces() == 2 * 9 + 16 - 2);  // Euler: F = 2·(interior) + (boundary) − 2
+  REQUIRE(test::total_area(m) == Approx(16.0).epsilon(1e-15));
+  require_flat_and_up(m);
+  REQUIRE(is_delaunay(m, 1e-12));
+  REQUIRE(detail::delaunay_in_convex_polygon(P, 16) == F);
+}
+
+TEST_CASE("delaunay_in_convex_polygon refuses duplicates and points outside", "[mesh]") {
+  detail::Points2 P(5, 2);
+  P << 0, 0, 1, 0, 1, 1, 0, 1, 0.5, 0.5;
+  detail::Points2 dup(6, 2);
+  dup << P, Eigen::RowVector2d(0.5, 0.5);
+  REQUIRE_THROWS_WITH(detail::delaunay_in_convex_polygon(dup, 4), Contains("same grid point"));
+  detail::Points2 outside(6, 2);
+  outside << P, Eigen::RowVector2d(1.5, 0.5);
+  REQUIRE_THROWS_WITH(detail::delaunay_in_convex_polygon(outside, 4), Contains("outside the polygon"));
+  detail::Points2 on_boundary(6, 2);
+  on_boundary << P, Eigen::RowVector2d(1.0, 0.25);
+  REQUIRE_THROWS_WITH(detail::delaunay_in_convex_polygon(on_boundary, 4), Contains("on the boundary"));
+  REQUIRE_THROWS_AS(detail::delaunay_in_convex_polygon(P.topRows(4), 4), PreconditionError);
+}
+
+TEST_CASE("make_unstructured_rectangle: exact outline, area, topology, orientation, Delaunay", "[mesh]") {
+  const double w = 1.0, h = 0.6, a = 0.05;
+  const TriangleMesh m = make_unstructured_rectangle(w, h, a, 1);
+  REQUIRE_NOTHROW(validate_mesh(m));
+  require_flat_and_up(m);
+  REQUIRE(test::euler_characteristic(m) == 1);
+  // Sum of positive triangle areas: rounding of ~1e-16 per face, 550 faces.
+  REQUIRE(test::total_area(m) == Approx(w * h).epsilon(1e-13));
+  const MeshTopology topo = build_topology(m.F, m.num_vertices());
+  const std::vector<int>& loop = only_loop(topo);
+  REQUIRE(loop.size() == 2u * (20 + 12));  // round(1/0.05) and round(0.6/0.05) segments per side
+  std::set<std::pair<double, double>> corners;
+  for (int v : loop) {
+    const double x = m.V(v, 0), y = m.V(v, 1);
+    REQUIRE(std::min({std::abs(x), std::abs(x - w), std::abs(y), std::abs(y - h)}) <= 1e-12 * w);
+    if ((x == 0.0 || x == w) && (y == 0.0 || y == h)) corners.insert({x, y});
+  }
+  REQUIRE(corners.size() == 4);
+  // Interior vertices are not on the outline (they keep half a Poisson radius from it).
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (!topo.is_boundary_vertex[v])
+      REQUIRE(std::min({m.V(v, 0), w - m.V(v, 0), m.V(v, 1), h - m.V(v, 1)}) > 0.2 * a);
+  // The last step is a Delaunay triangulation; the tolerance covers the 2^-30 rounding of its predicates.
+  REQUIRE(is_delaunay(m, 1e-7));
+}
+
+TEST_CASE("make_unstructured_disk: boundary on the circle, evenly spaced, area of the inscribed polygon", "[mesh]") {
+  const double R = 0.15, a = 0.01;
+  const TriangleMesh m = make_unstructured_disk(R, a, 3);
+  REQUIRE_NOTHROW(validate_mesh(m));
+  require_flat_and_up(m);
+  REQUIRE(test::euler_characteristic(m) == 1);
+  const MeshTopology topo = build_topology(m.F, m.num_vertices());
+  const std::vector<int>& loop = only_loop(topo);
+  const int B = static_cast<int>(loop.size());
+  REQUIRE(B == static_cast<int>(std::lround(2 * kPi * R / a)));  // 94
+  const double chord = 2 * R * std::sin(kPi / B);
+  for (int k = 0; k < B; ++k) {
+    REQUIRE(std::abs(m.V.row(loop[k]).norm() - R) <= 1e-12 * R);
+    REQUIRE((m.V.row(loop[k]) - m.V.row(loop[(k + 1) % B])).norm() == Approx(chord).epsilon(1e-12));
+  }
+  REQUIRE(chord == Approx(a).epsilon(0.01));
+  // The inscribed B-gon, B/2 · R² sin(2π/B); rounding as for the rectangle.
+  REQUIRE(test::total_area(m) == Approx(0.5 * B * R * R * std::sin(2 * kPi / B)).epsilon(1e-13));
+  REQUIRE(is_delaunay(m, 1e-7));
+}
+
+TEST_CASE("unstructured meshes are well shaped: smallest angle, aspect ratios, mean edge", "[mesh]") {
+  // Measured over seeds 1–8 (the INFO line): smallest angle 27.8–31.8° (rectangle), 27.4–34.0° (disk); aspect
+  // ratio median ≤ 1.14, 99th percentile ≤ 1.56, largest ≤ 1.87; mean edge 0.997–1.017 × target. The bounds
+  // leave room (7°, 0.1, 0.3), since cos/sin — and so every point after them — may differ in the last bits
+  // between maths libraries, and the smallest angle is a tail statistic that moves by a few degrees per seed.
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    for (const bool disk : {false, true}) {
+      const double a = disk ? 0.01 : 0.05;
+      const TriangleMesh m = disk ? make_unstructured_disk(0.15, a, seed) : make_unstructured_rectangle(1.0, 0.6, a, seed);
+      const Quality q = quality(m);
+      INFO((disk ? "disk" : "rectangle") << " seed " << seed << ": min angle " << q.min_angle_degrees
+                                         << ", aspect p99 " << percentile(q.aspect, 0.99) << ", max "
+                                         << q.aspect.back() << ", mean edge / target " << q.mean_edge / a);
+      CHECK(q.min_angle_degrees > 20.0);
+      CHECK(percentile(q.aspect, 0.5) < 1.2);
+      CHECK(percentile(q.aspect, 0.99) < 1.65);
+      CHECK(q.aspect.back() < 2.2);
+      CHECK(q.mean_edge / a == Approx(1.0).margin(0.1));
+    }
+  }
+}
+
+TEST_CASE("unstructured meshes are genuinely irregular", "[mesh]") {
+  // A lattice has valence 6 at every interior vertex; these meshes have a spread, as a user's Delaunay mesh does.
+  for (const TriangleMesh& m : {make_unstructured_rectangle(1.0, 0.6, 0.05, 1), make_unstructured_disk(0.15, 0.01, 1)}) {
+    const std::map<int, int> histogram = interior_valence_histogram(m);
+    int interior = 0;
+    for (const auto& [valence, count] : histogram) interior += count;
+    // Measured (seed 1): six distinct valences in both; valence 5: 25 %, 7: 21–22 %, 6: 50 % of the interior.
+    REQUIRE(histogram.size() >= 4);
+    REQUIRE(histogram.at(5) > interior / 10);
+    REQUIRE(histogram.at(7) > interior / 10);
+    REQUIRE(histogram.at(6) < 0.7 * interior);
+  }
+}
+
+TEST_CASE("unstructured meshes are deterministic per seed", "[mesh]") {
+  const TriangleMesh a = make_unstructured_rectangle(0.5, 0.3, 0.03, 7), b = make_unstructured_rectangle(0.5, 0.3, 0.03, 7);
+  REQUIRE(a.V == b.V);
+  REQUIRE(a.F == b.F);
+  const TriangleMesh c = make_unstructured_rectangle(0.5, 0.3, 0.03, 8);
+  REQUIRE((a.V.rows() != c.V.rows() || a.V != c.V));
+  const TriangleMesh d1 = make_unstructured_disk(0.1, 0.01, 5), d2 = make_unstructured_disk(0.1, 0.01, 5);
+  REQUIRE(d1.V == d2.V);
+  REQUIRE(d1.F == d2.F);
+  const TriangleMesh d3 = make_unstructured_disk(0.1, 0.01, 6);
+  REQUIRE((d1.V.rows() != d3.V.rows() || d1.V != d3.V));
+  // Same outline whatever the seed: the boundary vertices come first and do not depend on it.
+  REQUIRE(d1.V.topRows(63) == d3.V.topRows(63));
+}
+
+TEST_CASE("unstructured meshes refine: half the edge length, about four times the vertices", "[mesh]") {
+  // Interior vertices scale as 1/h², boundary ones as 1/h, so the ratio is a little under 4 at coarse sizes.
+  // Measured: rectangle 0.05 → 0.025: 3.76–3.84; disk 0.01 → 0.005: 3.87–3.91. Band [3.6, 4.3].
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const double r_rect = double(make_unstructured_rectangle(1.0, 0.6, 0.025, seed).num_vertices()) /
+                          make_unstructured_rectangle(1.0, 0.6, 0.05, seed).num_vertices();
+    const double r_disk = double(make_unstructured_disk(0.15, 0.005, seed).num_vertices()) /
+                          make_unstructured_disk(0.15, 0.01, seed).num_vertices();
+    INFO("seed " << seed << ": rectangle " << r_rect << ", disk " << r_disk);
+    CHECK(r_rect > 3.6);
+    CHECK(r_rect < 4.3);
+    CHECK(r_disk > 3.6);
+    CHECK(r_disk < 4.3);
+  }
+}
+
+TEST_CASE("unstructured vertex bounds hold and are not loose", "[mesh]") {
+  const RadialSizing grading{0.09, 0.02, 0.25};
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const double rect = make_unstructured_rectangle(1.0, 0.6, 0.05, seed).num_vertices();
+    const double disk = make_unstructured_disk(0.15, 0.01, seed).num_vertices();
+    const double graded = make_unstructured_disk(0.15, 0.01, seed, grading).num_vertices();
+    CHECK(rect <= unstructured_rectangle_vertex_bound(1.0, 0.6, 0.05));
+    CHECK(rect > 0.5 * unstructured_rectangle_vertex_bound(1.0, 0.6, 0.05));
+    CHECK(disk <= unstructured_disk_vertex_bound(0.15, 0.01));
+    CHECK(disk > 0.5 * unstructured_disk_vertex_bound(0.15, 0.01));
+    CHECK(graded <= unstructured_disk_vertex_bound(0.15, 0.01, grading));
+    CHECK(graded > 0.5 * unstructured_disk_vertex_bound(0.15, 0.01, grading));
+  }
+}
+
+TEST_CASE("the graded unstructured disk is finer near the focus circle", "[mesh]") {
+  const double R = 0.15, h0 = 0.01, rho = 0.09;
+  const RadialSizing grading{rho, 0.03, 0.25};
+  REQUIRE(radial_edge_length(rho, h0, grading) == 0.0025);
+  REQUIRE(radial_edge_length(rho + 0.015, h0, grading) == Approx(0.005));
+  REQUIRE(radial_edge_length(0.0, h0, grading) == 0.01);
+  const TriangleMesh m = make_unstructured_disk(R, h0, 2, grading);
+  REQUIRE_NOTHROW(validate_mesh(m));
+  require_flat_and_up(m);
+  REQUIRE(test::euler_characteristic(m) == 1);
+  // Mean edge length in bands by the distance of the edge's midpoint from the focus circle.
+  double near_sum = 0, far_sum = 0;
+  int near_count = 0, far_count = 0;
+  std::set<std::pair<int, int>> edges;
+  for (int f = 0; f < m.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int u = m.F(f, k), v = m.F(f, (k + 1) % 3);
+      if (!edges.insert({std::min(u, v), std::max(u, v)}).second) continue;
+      const double r = 0.5 * (m.V.row(u) + m.V.row(v)).norm(), length = (m.V.row(u) - m.V.row(v)).norm();
+      if (std::abs(r - rho) < 0.005) near_sum += length, ++near_count;
+      if (r < rho - 0.035) far_sum += length, ++far_count;
+    }
+  const double near = near_sum / near_count, far = far_sum / far_count;
+  INFO("mean edge near rho " << near << " m, far " << far << " m");
+  // Targets: 0.0025 m within ratio·width = 7.5 mm of rho, 0.01 m beyond 30 mm; measured 0.00251 and 0.0102 m.
+  // 15 % and 10 %: the uniform meshes' mean edge is within 2 % of the target, the grading adds the transition.
+  REQUIRE(near == Approx(0.0025).epsilon(0.15));
+  REQUIRE(far == Approx(h0).epsilon(0.1));
+  const Quality q = quality(m);
+  INFO("min angle " << q.min_angle_degrees << ", aspect p99 " << percentile(q.aspect, 0.99));
+  REQUIRE(q.min_angle_degrees > 18.0);  // measured 26.3–29.9° over seeds 1–3 at this slope (1/3)
+  REQUIRE(percentile(q.aspect, 0.99) < 1.7);
+}
+
+TEST_CASE("unstructured generators refuse bad parameters with the valid range", "[mesh]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE_THROWS_WITH(make_unstructured_rectangle(0.0, 1.0, 0.1), Contains("width = 0") && Contains("> 0"));
+  REQUIRE_THROWS_WITH(make_unstructured_rectangle(1.0, nan, 0.1), Contains("height"));
+  REQUIRE_THROWS_WITH(make_unstructured_rectangle(1.0, 0.5, 0.375), Contains("edge_length = 0.375") &&
+                                                                       Contains("min(width, height)/2"));
+  REQUIRE_THROWS_WITH(make_unstructured_rectangle(1.0, 1.0, -0.1), Contains("edge_length"));
+  REQUIRE_THROWS_WITH(make_unstructured_rectangle(1.0, 1.0, 1e-5), Contains("vertices, more than"));
+  REQUIRE_THROWS_WITH(make_unstructured_disk(-1.0, 0.1), Contains("radius = -1"));
+  // Binary-exact values, since the messages print 17 digits.
+  REQUIRE_THROWS_WITH(make_unstructured_disk(0.25, 0.25), Contains("edge_length = 0.25") && Contains("radius/2"));
+  REQUIRE_THROWS_WITH(make_unstructured_disk(0.25, 0.0625, 1, RadialSizing{0.5, 0.25, 0.5}),
+                      Contains("focus_radius = 0.5") && Contains("[0, radius = 0.25]"));
+  REQUIRE_THROWS_WITH(make_unstructured_disk(0.25, 0.0625, 1, RadialSizing{0.125, 0.0625, 0.5}),
+                      Contains("sizing.width = 0.0625") && Contains(">= 2·edge_length = 0.125"));
+  REQUIRE_THROWS_WITH(make_unstructured_disk(0.25, 0.0625, 1, RadialSizing{0.125, 0.25, 0.0}),
+                      Contains("sizing.ratio = 0") && Contains("[0.05, 1]"));
+  REQUIRE_THROWS_AS(make_unstructured_disk(0.15, 0.01, 1, RadialSizing{0.09, nan, 0.5}), ParameterError);
+}
+
+TEST_CASE("the smallest unstructured meshes are valid", "[mesh]") {
+  // Edge length at its upper limit: few interior points (or only the centroid), still a valid mesh.
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const TriangleMesh r = make_unstructured_rectangle(1.0, 1.0, 0.5, seed);
+    REQUIRE_NOTHROW(validate_mesh(r));
+    require_flat_and_up(r);
+    REQUIRE(test::total_area(r) == Approx(1.0).epsilon(1e-14));
+    const TriangleMesh d = make_unstructured_disk(1.0, 0.5, seed);
+    REQUIRE_NOTHROW(validate_mesh(d));
+    require_flat_and_up(d);
+    REQUIRE(test::euler_characteristic(d) == 1);
+  }
+}
