@@ -199,31 +199,22 @@ double disk_density_integral(double radius, double edge_length, const std::optio
   return sum * radius / n;
 }
 
-}  // namespace
-
-double radial_edge_length(double r, double edge_length, const std::optional<RadialSizing>& sizing) {
-  if (!sizing) return edge_length;
-  return edge_length * std::max(sizing->ratio, std::min(1.0, std::abs(r - sizing->focus_radius) / sizing->width));
-}
-
-double unstructured_rectangle_vertex_bound(double width, double height, double edge_length) {
-  return kBoundMargin * kLatticeDensity * width * height / (edge_length * edge_length) +
-         2.0 * (width + height) / edge_length + 8.0;
-}
-
-double unstructured_disk_vertex_bound(double radius, double edge_length, const std::optional<RadialSizing>& sizing) {
+double disk_vertex_bound_in_units(double radius, double edge_length, const std::optional<RadialSizing>& sizing) {
   const double boundary = kTwoPi * radius / radial_edge_length(radius, edge_length, sizing) + 9.0;
   return kBoundMargin * kLatticeDensity * disk_density_integral(radius, edge_length, sizing) + boundary;
 }
 
-TriangleMesh make_unstructured_rectangle(double width, double height, double edge_length, unsigned seed) {
-  constexpr const char* fn = "make_unstructured_rectangle";
-  const double inf = std::numeric_limits<double>::max();
-  require_length(fn, "width", width, inf, "");
-  require_length(fn, "height", height, inf, "");
-  require_length(fn, "edge_length", edge_length, 0.5 * std::min(width, height), " and <= min(width, height)/2");
-  require_vertex_count(fn, unstructured_rectangle_vertex_bound(width, height, edge_length));
+// The generators work in units of a power of two near the edge length, so that no length overflows or underflows
+// whatever the caller's units; scaling by a power of two is exact, so the mesh is the same as in metres.
+double unit_scale(double edge_length) { return std::ldexp(1.0, -std::ilogb(edge_length)); }
 
+std::optional<RadialSizing> scaled(const std::optional<RadialSizing>& sizing, double s) {
+  if (!sizing) return sizing;
+  return RadialSizing{sizing->focus_radius * s, sizing->width * s, sizing->ratio};
+}
+
+// The meshes in the units of `unit_scale` (so edge_length is in [1, 2)); the public functions check and scale.
+TriangleMesh rectangle_in_units(double width, double height, double edge_length, unsigned seed) {
   const int nx = std::max(1, static_cast<int>(std::lround(width / edge_length)));
   const int ny = std::max(1, static_cast<int>(std::lround(height / edge_length)));
   Domain d;
@@ -244,6 +235,57 @@ TriangleMesh make_unstructured_rectangle(double width, double height, double edg
   return generate(d, seed);
 }
 
+TriangleMesh disk_in_units(double radius, double edge_length, unsigned seed,
+                           const std::optional<RadialSizing>& sizing) {
+  const double h_rim = radial_edge_length(radius, edge_length, sizing);
+  const int nb = std::max(8, static_cast<int>(std::lround(kTwoPi * radius / h_rim)));
+  Domain d;
+  d.boundary.resize(nb, 2);
+  for (int k = 0; k < nb; ++k) {
+    const double angle = kTwoPi * k / nb;
+    d.boundary.row(k) << radius * std::cos(angle), radius * std::sin(angle);
+  }
+  d.h = [edge_length, sizing](const Eigen::Vector2d& x) { return radial_edge_length(x.norm(), edge_length, sizing); };
+  d.h_max = edge_length;
+  // The distance to the inscribed polygon is at least the distance to its incircle, radius·cos(π/nb).
+  const double inradius = radius * std::cos(std::numbers::pi / nb);
+  d.distance_inside = [inradius](const Eigen::Vector2d& x) { return inradius - x.norm(); };
+  d.lo = Eigen::Vector2d(-radius, -radius);
+  d.hi = Eigen::Vector2d(radius, radius);
+  return generate(d, seed);
+}
+
+}  // namespace
+
+double radial_edge_length(double r, double edge_length, const std::optional<RadialSizing>& sizing) {
+  if (!sizing) return edge_length;
+  return edge_length * std::max(sizing->ratio, std::min(1.0, std::abs(r - sizing->focus_radius) / sizing->width));
+}
+
+double unstructured_rectangle_vertex_bound(double width, double height, double edge_length) {
+  return kBoundMargin * kLatticeDensity * (width / edge_length) * (height / edge_length) +
+         2.0 * (width / edge_length + height / edge_length) + 8.0;
+}
+
+double unstructured_disk_vertex_bound(double radius, double edge_length, const std::optional<RadialSizing>& sizing) {
+  if (!(edge_length > 0.0 && std::isfinite(edge_length))) return std::numeric_limits<double>::infinity();
+  const double s = unit_scale(edge_length);
+  return disk_vertex_bound_in_units(radius * s, edge_length * s, scaled(sizing, s));
+}
+
+TriangleMesh make_unstructured_rectangle(double width, double height, double edge_length, unsigned seed) {
+  constexpr const char* fn = "make_unstructured_rectangle";
+  const double inf = std::numeric_limits<double>::max();
+  require_length(fn, "width", width, inf, "");
+  require_length(fn, "height", height, inf, "");
+  require_length(fn, "edge_length", edge_length, 0.5 * std::min(width, height), " and <= min(width, height)/2");
+  require_vertex_count(fn, unstructured_rectangle_vertex_bound(width, height, edge_length));
+  const double s = unit_scale(edge_length);
+  TriangleMesh mesh = rectangle_in_units(width * s, height * s, edge_length * s, seed);
+  mesh.V /= s;
+  return mesh;
+}
+
 TriangleMesh make_unstructured_disk(double radius, double edge_length, unsigned seed,
                                     const std::optional<RadialSizing>& sizing) {
   constexpr const char* fn = "make_unstructured_disk";
@@ -261,23 +303,10 @@ TriangleMesh make_unstructured_disk(double radius, double edge_length, unsigned 
       throw ParameterError(detail::concat(fn, ": sizing.ratio = ", sizing->ratio, " is invalid; valid: in [0.05, 1]"));
   }
   require_vertex_count(fn, unstructured_disk_vertex_bound(radius, edge_length, sizing));
-
-  const double h_rim = radial_edge_length(radius, edge_length, sizing);
-  const int nb = std::max(8, static_cast<int>(std::lround(kTwoPi * radius / h_rim)));
-  Domain d;
-  d.boundary.resize(nb, 2);
-  for (int k = 0; k < nb; ++k) {
-    const double angle = kTwoPi * k / nb;
-    d.boundary.row(k) << radius * std::cos(angle), radius * std::sin(angle);
-  }
-  d.h = [edge_length, sizing](const Eigen::Vector2d& x) { return radial_edge_length(x.norm(), edge_length, sizing); };
-  d.h_max = edge_length;
-  // The distance to the inscribed polygon is at least the distance to its incircle, radius·cos(π/nb).
-  const double inradius = radius * std::cos(std::numbers::pi / nb);
-  d.distance_inside = [inradius](const Eigen::Vector2d& x) { return inradius - x.norm(); };
-  d.lo = Eigen::Vector2d(-radius, -radius);
-  d.hi = Eigen::Vector2d(radius, radius);
-  return generate(d, seed);
+  const double s = unit_scale(edge_length);
+  TriangleMesh mesh = disk_in_units(radius * s, edge_length * s, seed, scaled(sizing, s));
+  mesh.V /= s;
+  return mesh;
 }
 
 }  // namespace bendlab

@@ -13,6 +13,7 @@
 #include <bendlab/energies/core/material.hpp>
 #include <bendlab/energies/external/obstacle_barrier.hpp>
 #include <bendlab/mesh/generators.hpp>
+#include <bendlab/mesh/unstructured.hpp>
 #include <bendlab/solvers/clamp_motion.hpp>
 #include <bendlab/solvers/solver_options.hpp>
 #include <bendlab/solvers/time_integrator.hpp>
@@ -21,19 +22,21 @@ namespace bendlab {
 
 /// The rest mesh: a generator with its parameters, or an OBJ file.
 struct MeshSpec {
-  enum class Kind { Disk, Annulus, Rectangle, Equilateral, Obj };
+  enum class Kind { Disk, Annulus, Rectangle, Equilateral, UnstructuredRectangle, UnstructuredDisk, Obj };
   Kind kind = Kind::Disk;
-  double radius = 0.15;        ///< disk, annulus: the outer radius, m
+  double radius = 0.15;        ///< disk, annulus, unstructured-disk: the outer radius, m
   double inner_radius = 0.08;  ///< annulus: m
   int rings = 15;              ///< disk: rings of vertices (ring k at radius k·radius/rings); annulus: radial cells
   int segments = 6;            ///< disk: vertices on the innermost ring (6: near-equilateral); annulus: on every ring
   /// disk, annulus: rings crowded towards the circle of this radius (m) by `grade_disk_radially`; 0: uniform rings
   double grading_radius = 0.0;
   double grading_exponent = 1.0;  ///< disk, annulus: the grading's exponent p >= 1 (1: uniform)
-  double width = 0.5, height = 0.5;  ///< rectangle, equilateral: m
+  double width = 0.5, height = 0.5;  ///< rectangle, equilateral, unstructured-rectangle: m
   int nx = 20, ny = 20;              ///< rectangle: cells
   TriangulationPattern pattern = TriangulationPattern::Regular;  ///< rectangle
-  double edge_length = 0.025;        ///< equilateral: m
+  double edge_length = 0.025;        ///< equilateral, unstructured-*: the target edge length (h0), m
+  unsigned seed = 1;                 ///< unstructured-*: the random seed of the interior points
+  std::optional<RadialSizing> sizing;  ///< unstructured-disk: refinement towards a circle (`RadialSizing`)
   std::string path;                  ///< obj: file (relative paths are relative to the scene file)
 };
 

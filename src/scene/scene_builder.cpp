@@ -128,6 +128,10 @@ TriangleMesh make_scene_mesh(const MeshSpec& s, std::optional<QuadGrid>* grid) {
       if (grid) *grid = quad_grid_view(s.nx, s.ny);
       break;
     case MeshSpec::Kind::Equilateral: mesh = make_equilateral_sheet(s.width, s.height, s.edge_length); break;
+    case MeshSpec::Kind::UnstructuredRectangle:
+      mesh = make_unstructured_rectangle(s.width, s.height, s.edge_length, s.seed);
+      break;
+    case MeshSpec::Kind::UnstructuredDisk: mesh = make_unstructured_disk(s.radius, s.edge_length, s.seed, s.sizing); break;
     case MeshSpec::Kind::Obj: mesh = read_obj(s.path); break;
   }
   validate_mesh(mesh);

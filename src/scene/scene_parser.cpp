@@ -50,7 +50,8 @@ void read_material(JsonObject j, Material& m) {
 MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
   MeshSpec s;
   const std::string generator =
-      j.string("generator", std::nullopt, {"disk", "annulus", "rectangle", "equilateral", "obj"});
+      j.string("generator", std::nullopt,
+               {"disk", "annulus", "rectangle", "equilateral", "unstructured-rectangle", "unstructured-disk", "obj"});
   if (generator == "disk" || generator == "annulus") {
     s.kind = generator == "disk" ? MeshSpec::Kind::Disk : MeshSpec::Kind::Annulus;
     s.radius = j.number("radius", s.radius, 0.0, kInf, true);
@@ -79,6 +80,26 @@ MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
     s.width = j.number("width", s.width, 0.0, kInf, true);
     s.height = j.number("height", s.height, 0.0, kInf, true);
     s.edge_length = j.number("edge_length", s.edge_length, 0.0, kInf, true);
+  } else if (generator == "unstructured-rectangle") {
+    // The generator's own limits (make_unstructured_rectangle), checked here so that errors carry the field path.
+    s.kind = MeshSpec::Kind::UnstructuredRectangle;
+    s.width = j.number("width", s.width, 0.0, kInf, true);
+    s.height = j.number("height", s.height, 0.0, kInf, true);
+    s.edge_length = j.number("edge_length", s.edge_length, 0.0, 0.5 * std::min(s.width, s.height), true);
+    s.seed = static_cast<unsigned>(j.integer("seed", 1, 0, kMaxInt));
+  } else if (generator == "unstructured-disk") {
+    s.kind = MeshSpec::Kind::UnstructuredDisk;
+    s.radius = j.number("radius", s.radius, 0.0, kInf, true);
+    s.edge_length = j.number("edge_length", s.edge_length, 0.0, 0.5 * s.radius, true);
+    s.seed = static_cast<unsigned>(j.integer("seed", 1, 0, kMaxInt));
+    if (auto g = j.object("grading")) {  // RadialSizing's limits (make_unstructured_disk)
+      RadialSizing sizing;
+      sizing.focus_radius = g->number("radius", std::nullopt, 0.0, s.radius);
+      sizing.width = g->number("width", std::nullopt, 2.0 * s.edge_length, kInf);
+      sizing.ratio = g->number("ratio", std::nullopt, 0.05, 1.0);
+      g->finish();
+      s.sizing = sizing;
+    }
   } else {
     s.kind = MeshSpec::Kind::Obj;
     s.path = resolve_path(base_directory, j.string("path", std::nullopt));
@@ -245,6 +266,9 @@ double generated_vertex_bound(const MeshSpec& s) {
       return (s.nx + 1.0) * (s.ny + 1.0) + (s.pattern == TriangulationPattern::CrissCross ? double(s.nx) * s.ny : 0.0);
     case MeshSpec::Kind::Equilateral:
       return (s.width / s.edge_length + 1.5) * (s.height / (s.edge_length * std::sqrt(3.0) / 2.0) + 1.5);
+    case MeshSpec::Kind::UnstructuredRectangle:
+      return unstructured_rectangle_vertex_bound(s.width, s.height, s.edge_length);
+    case MeshSpec::Kind::UnstructuredDisk: return unstructured_disk_vertex_bound(s.radius, s.edge_length, s.sizing);
     case MeshSpec::Kind::Obj: return 0.0;
   }
   return 0.0;

@@ -29,7 +29,9 @@ inline constexpr double kMaxSceneVertices = 2e6;
 /// An upper bound of the number of vertices the generator of `spec` makes (exact for the disk and the
 /// rectangle; 0 for an OBJ mesh, which its file bounds): make_disk 1 + s·n(n+1)/2, make_rectangle (nx+1)(ny+1)
 /// (+ nx·ny for criss-cross), make_equilateral_sheet at most (w/a + 1.5)(h/(a·√3/2) + 1.5), since its cell
-/// counts are round(w/a) and round(h/(a·√3/2)). parse_scene refuses more than kMaxSceneVertices.
+/// counts are round(w/a) and round(h/(a·√3/2)); the unstructured generators' own bounds
+/// (unstructured_rectangle_vertex_bound, unstructured_disk_vertex_bound: 1.5 × the equilateral density, so about
+/// 1.5 × their count). parse_scene refuses more than kMaxSceneVertices.
 double generated_vertex_bound(const MeshSpec& spec);
 
 /// 1 gf·cm²/cm in N·m: 9.80665e-3 N · 1e-4 m² / 1e-2 m (KES-FB2 bending rigidity unit; 1000 mg·cm, Peirce).

@@ -337,3 +337,26 @@ TEST_CASE("the smallest unstructured meshes are valid", "[mesh]") {
     REQUIRE(test::euler_characteristic(d) == 1);
   }
 }
+
+TEST_CASE("unstructured meshes do not depend on the unit of length", "[mesh]") {
+  // The generators work in units of a power of two near the edge length, so scaling every length by 2^10 scales
+  // the mesh exactly, and lengths near the ends of the double range neither overflow nor underflow.
+  const TriangleMesh m = make_unstructured_rectangle(1.0, 0.6, 0.05, 1);
+  const TriangleMesh big = make_unstructured_rectangle(1024.0, 0.6 * 1024.0, 0.05 * 1024.0, 1);
+  REQUIRE(big.F == m.F);
+  REQUIRE(big.V == 1024.0 * m.V);
+  const RadialSizing grading{0.09, 0.03, 0.25}, grading_mm{90.0 * 1024, 30.0 * 1024, 0.25};
+  const TriangleMesh d = make_unstructured_disk(0.15, 0.01, 1, grading);
+  const TriangleMesh d_mm = make_unstructured_disk(150.0 * 1024, 10.0 * 1024, 1, grading_mm);
+  // 1000·1024 is not a power of two, so here the points differ by rounding; the mesh's connectivity does not.
+  REQUIRE(d_mm.F == d.F);
+  REQUIRE((d_mm.V / (1000.0 * 1024) - d.V).cwiseAbs().maxCoeff() < 1e-12);
+  for (const double unit : {1e-200, 1e200}) {
+    const TriangleMesh r = make_unstructured_rectangle(unit, 0.6 * unit, 0.05 * unit, 1);
+    REQUIRE_NOTHROW(validate_mesh(r));
+    REQUIRE(r.F == m.F);
+    TriangleMesh in_units = r;  // areas of 1e-400 underflow: check the orientation in units of `unit`
+    in_units.V /= unit;
+    require_flat_and_up(in_units);
+  }
+}

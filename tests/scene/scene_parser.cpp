@@ -244,3 +244,61 @@ TEST_CASE("Scene parser: the annulus generator, its grading and its errors", "[s
   CHECK_THROWS_WITH(mesh_specimen_as_annulus(specimen, 0.2, 6, 120), Contains("support_radius"));
   CHECK_THROWS_WITH(mesh_specimen_as_annulus(specimen, 0.09, 0, 120), Contains("cells >= 1"));
 }
+
+TEST_CASE("Scene parser: the unstructured generators, their keys and their errors", "[scene]") {
+  const Scene r = parse_scene_text(R"({"mesh": {"generator": "unstructured-rectangle", "width": 0.5, "height": 0.25,
+      "edge_length": 0.05, "seed": 3}, "energies": [{"model": "stvk"}]})");
+  CHECK(r.mesh.kind == MeshSpec::Kind::UnstructuredRectangle);
+  CHECK(r.mesh.seed == 3u);
+  // The scene's mesh is the library generator's, for the same keys.
+  const TriangleMesh rect = make_scene_mesh(r.mesh);
+  const TriangleMesh direct = make_unstructured_rectangle(0.5, 0.25, 0.05, 3);
+  CHECK(rect.V == direct.V);
+  CHECK(rect.F == direct.F);
+  CHECK(rect.num_vertices() <= generated_vertex_bound(r.mesh));
+
+  // The Cusick specimen refined towards its 9 cm support edge; seed defaults to 1.
+  const Scene d = parse_scene_text(R"({"mesh": {"generator": "unstructured-disk", "radius": 0.15,
+      "edge_length": 0.02, "grading": {"radius": 0.09, "width": 0.04, "ratio": 0.25}},
+      "energies": [{"model": "stvk"}, {"model": "KL-midedge"}],
+      "constraints": {"clamp_disks": [{"center": [0, 0], "radius": 0.09}]}})");
+  CHECK(d.mesh.kind == MeshSpec::Kind::UnstructuredDisk);
+  CHECK(d.mesh.seed == 1u);
+  REQUIRE(d.mesh.sizing.has_value());
+  CHECK(d.mesh.sizing->focus_radius == 0.09);
+  CHECK(d.mesh.sizing->width == 0.04);
+  CHECK(d.mesh.sizing->ratio == 0.25);
+  const auto b = build_scene(d);
+  CHECK(b->rest.V == make_unstructured_disk(0.15, 0.02, 1, RadialSizing{0.09, 0.04, 0.25}).V);
+  CHECK(b->rest.num_vertices() <= generated_vertex_bound(d.mesh));
+  CHECK(!b->fixed_vertices.empty());
+
+  const auto mesh_error = [](const std::string& mesh) {
+    return error_of(R"({"mesh": )" + mesh + R"(, "energies": [{"model": "stvk"}]})");
+  };
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-rectangle", "width": 0.5, "height": 0.25, "edge_length": 0.25})"),
+             Contains("mesh.edge_length") && Contains("0.125"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-rectangle", "width": 0})"), Contains("mesh.width"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-rectangle", "seed": -1})"), Contains("mesh.seed"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-rectangle", "nx": 4})"),
+             Contains("unknown key") && Contains("nx"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "radius": 0.25, "edge_length": 0.25})"),
+             Contains("mesh.edge_length") && Contains("0.125"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "grading": {"radius": 0.2, "width": 0.1, "ratio": 0.5}})"),
+             Contains("mesh.grading.radius") && Contains("0.2"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "edge_length": 0.01,
+                            "grading": {"radius": 0.09, "width": 0.01, "ratio": 0.5}})"),
+             Contains("mesh.grading.width") && Contains("0.02"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "grading": {"radius": 0.09, "width": 0.1, "ratio": 0}})"),
+             Contains("mesh.grading.ratio") && Contains("0.05"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "grading": {"radius": 0.09, "width": 0.1}})"),
+             Contains("mesh.grading.ratio") && Contains("missing"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "grading": {"radius": 0.09, "width": 0.1, "ratio": 0.5,
+                            "exponent": 2}})"),
+             Contains("unknown key") && Contains("exponent"));
+  // The size limit is checked on the estimate before generating: 1 m² at 0.5 mm is ~7e6 vertices by the bound.
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-rectangle", "width": 1, "height": 1, "edge_length": 0.0005})"),
+             Contains("mesh.generator") && Contains("2000000"));
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "radius": 1, "edge_length": 0.0005})"),
+             Contains("mesh.generator") && Contains("2000000"));
+}
