@@ -214,8 +214,8 @@ class Triangulation {
 Faces delaunay_in_convex_polygon(const Points2& points, int num_boundary) {
   const int n = static_cast<int>(points.rows());
   if (num_boundary < 3 || n <= num_boundary)
-    throw PreconditionError(concat("delaunay_in_convex_polygon: needs >= 3 boundary points and >= 1 interior point (got ",
-                                   num_boundary, " of ", n, ")"));
+    throw PreconditionError(concat("delaunay_in_convex_polygon: needs >= 3 boundary points and >= 1 interior ",
+                                   "point (got ", num_boundary, " of ", n, ")"));
   if (!points.allFinite()) throw PreconditionError("delaunay_in_convex_polygon: a point is not finite");
   const Eigen::RowVector2d lo = points.colwise().minCoeff(), hi = points.colwise().maxCoeff();
   const double extent = (hi - lo).maxCoeff();
@@ -229,8 +229,9 @@ Faces delaunay_in_convex_polygon(const Points2& points, int num_boundary) {
   // point outside the polygon).
   for (int k = 0; k < num_boundary; ++k)
     if (orient(grid[k], grid[(k + 1) % num_boundary], grid[num_boundary]) <= 0)
-        throw PreconditionError(concat("delaunay_in_convex_polygon: interior point ", num_boundary, " is not strictly inside ",
-                                       "the boundary polygon (or the polygon is not convex and counter-clockwise)"));
+      throw PreconditionError(concat("delaunay_in_convex_polygon: interior point ", num_boundary,
+                                     " is not strictly inside the boundary polygon (or the polygon is not convex ",
+                                     "and counter-clockwise)"));
 
   std::vector<int> order(n - num_boundary - 1);
   std::iota(order.begin(), order.end(), num_boundary + 1);

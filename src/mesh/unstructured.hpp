@@ -12,13 +12,13 @@
 /// followed by a new Delaunay triangulation. A seed gives the same mesh with every standard library (the random
 /// numbers are std::mt19937's raw output, which the standard fixes; no std distributions).
 ///
-/// Quality (tests/mesh/unstructured.cpp asserts it; docs/scenes.md has the table and the command). Uniform meshes,
-/// seeds 1–8, rectangle 1 × 0.6 m at 0.05 m and disk R = 0.15 m at 0.01 m (300 and 880 vertices): smallest angle
-/// 27.4–34.0°; aspect ratio (longest edge over 2√3 × inradius, 1 for equilateral) median 1.11–1.14, 99th
-/// percentile ≤ 1.56, largest ≤ 1.87; mean edge 1.00–1.02 × the target. At 79 000 and 332 000 vertices the
-/// smallest angle is 25.4° and 25.5° (99th percentile 1.44). Graded disk (width = 3 h0, ratio 1/4): smallest
-/// angle 26.3–29.9°. Irregular like a user's Delaunay mesh: interior valences 3–9, about half of them 6.
-/// Cost: about 1.7 s per 100 000 vertices (Release, this project's 2-core machine).
+/// Quality (tests/mesh/unstructured.cpp asserts it; docs/scenes.md, "Unstructured meshes", has the table and the
+/// commands). Uniform meshes, seeds 1–8, rectangle 1 × 0.6 m at 0.05 m and disk R = 0.15 m at 0.01 m (≈ 310 and
+/// 880 vertices): smallest angle 27.4–34.0°; aspect ratio (longest edge over 2√3 × inradius, 1 for equilateral)
+/// median 1.11–1.14, 99th percentile ≤ 1.56, largest ≤ 1.87; mean edge 1.00–1.02 × the target. At 102 000 and
+/// 115 000 vertices the smallest angle is 26.9° and 25.9° (99th percentile 1.44). Graded disk (width = 3·h0,
+/// ratio 1/4): smallest angle 26.3–29.9°. Irregular like a user's Delaunay mesh: interior valences 4–9, half of
+/// them 6. Cost: about 1.8 s per 100 000 vertices (Release, this project's 2-core machine).
 
 #include <optional>
 

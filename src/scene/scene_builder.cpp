@@ -131,7 +131,9 @@ TriangleMesh make_scene_mesh(const MeshSpec& s, std::optional<QuadGrid>* grid) {
     case MeshSpec::Kind::UnstructuredRectangle:
       mesh = make_unstructured_rectangle(s.width, s.height, s.edge_length, s.seed);
       break;
-    case MeshSpec::Kind::UnstructuredDisk: mesh = make_unstructured_disk(s.radius, s.edge_length, s.seed, s.sizing); break;
+    case MeshSpec::Kind::UnstructuredDisk:
+      mesh = make_unstructured_disk(s.radius, s.edge_length, s.seed, s.sizing);
+      break;
     case MeshSpec::Kind::Obj: mesh = read_obj(s.path); break;
   }
   validate_mesh(mesh);

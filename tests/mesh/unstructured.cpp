@@ -1,10 +1,13 @@
 #include <bendlab/mesh/unstructured.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <set>
+#include <sstream>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -196,7 +199,8 @@ TEST_CASE("unstructured meshes are well shaped: smallest angle, aspect ratios, m
   for (unsigned seed = 1; seed <= 8; ++seed) {
     for (const bool disk : {false, true}) {
       const double a = disk ? 0.01 : 0.05;
-      const TriangleMesh m = disk ? make_unstructured_disk(0.15, a, seed) : make_unstructured_rectangle(1.0, 0.6, a, seed);
+      const TriangleMesh m =
+          disk ? make_unstructured_disk(0.15, a, seed) : make_unstructured_rectangle(1.0, 0.6, a, seed);
       const Quality q = quality(m);
       INFO((disk ? "disk" : "rectangle") << " seed " << seed << ": min angle " << q.min_angle_degrees
                                          << ", aspect p99 " << percentile(q.aspect, 0.99) << ", max "
@@ -212,10 +216,14 @@ TEST_CASE("unstructured meshes are well shaped: smallest angle, aspect ratios, m
 
 TEST_CASE("unstructured meshes are genuinely irregular", "[mesh]") {
   // A lattice has valence 6 at every interior vertex; these meshes have a spread, as a user's Delaunay mesh does.
-  for (const TriangleMesh& m : {make_unstructured_rectangle(1.0, 0.6, 0.05, 1), make_unstructured_disk(0.15, 0.01, 1)}) {
+  for (const TriangleMesh& m :
+       {make_unstructured_rectangle(1.0, 0.6, 0.05, 1), make_unstructured_disk(0.15, 0.01, 1)}) {
     const std::map<int, int> histogram = interior_valence_histogram(m);
     int interior = 0;
     for (const auto& [valence, count] : histogram) interior += count;
+    std::ostringstream text;
+    for (const auto& [valence, count] : histogram) text << " " << valence << ": " << count;
+    INFO(m.num_vertices() << " vertices, interior valence: count" << text.str());
     // Measured (seed 1): six distinct valences in both; valence 5: 25 %, 7: 21–22 %, 6: 50 % of the interior.
     REQUIRE(histogram.size() >= 4);
     REQUIRE(histogram.at(5) > interior / 10);
@@ -225,7 +233,8 @@ TEST_CASE("unstructured meshes are genuinely irregular", "[mesh]") {
 }
 
 TEST_CASE("unstructured meshes are deterministic per seed", "[mesh]") {
-  const TriangleMesh a = make_unstructured_rectangle(0.5, 0.3, 0.03, 7), b = make_unstructured_rectangle(0.5, 0.3, 0.03, 7);
+  const TriangleMesh a = make_unstructured_rectangle(0.5, 0.3, 0.03, 7);
+  const TriangleMesh b = make_unstructured_rectangle(0.5, 0.3, 0.03, 7);
   REQUIRE(a.V == b.V);
   REQUIRE(a.F == b.F);
   const TriangleMesh c = make_unstructured_rectangle(0.5, 0.3, 0.03, 8);
@@ -276,32 +285,36 @@ TEST_CASE("the graded unstructured disk is finer near the focus circle", "[mesh]
   REQUIRE(radial_edge_length(rho, h0, grading) == 0.0025);
   REQUIRE(radial_edge_length(rho + 0.015, h0, grading) == Approx(0.005));
   REQUIRE(radial_edge_length(0.0, h0, grading) == 0.01);
-  const TriangleMesh m = make_unstructured_disk(R, h0, 2, grading);
-  REQUIRE_NOTHROW(validate_mesh(m));
-  require_flat_and_up(m);
-  REQUIRE(test::euler_characteristic(m) == 1);
-  // Mean edge length in bands by the distance of the edge's midpoint from the focus circle.
-  double near_sum = 0, far_sum = 0;
-  int near_count = 0, far_count = 0;
-  std::set<std::pair<int, int>> edges;
-  for (int f = 0; f < m.num_faces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int u = m.F(f, k), v = m.F(f, (k + 1) % 3);
-      if (!edges.insert({std::min(u, v), std::max(u, v)}).second) continue;
-      const double r = 0.5 * (m.V.row(u) + m.V.row(v)).norm(), length = (m.V.row(u) - m.V.row(v)).norm();
-      if (std::abs(r - rho) < 0.005) near_sum += length, ++near_count;
-      if (r < rho - 0.035) far_sum += length, ++far_count;
-    }
-  const double near = near_sum / near_count, far = far_sum / far_count;
-  INFO("mean edge near rho " << near << " m, far " << far << " m");
-  // Targets: 0.0025 m within ratio·width = 7.5 mm of rho, 0.01 m beyond 30 mm; measured 0.00251 and 0.0102 m.
-  // 15 % and 10 %: the uniform meshes' mean edge is within 2 % of the target, the grading adds the transition.
-  REQUIRE(near == Approx(0.0025).epsilon(0.15));
-  REQUIRE(far == Approx(h0).epsilon(0.1));
-  const Quality q = quality(m);
-  INFO("min angle " << q.min_angle_degrees << ", aspect p99 " << percentile(q.aspect, 0.99));
-  REQUIRE(q.min_angle_degrees > 18.0);  // measured 26.3–29.9° over seeds 1–3 at this slope (1/3)
-  REQUIRE(percentile(q.aspect, 0.99) < 1.7);
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const TriangleMesh m = make_unstructured_disk(R, h0, seed, grading);
+    REQUIRE_NOTHROW(validate_mesh(m));
+    require_flat_and_up(m);
+    REQUIRE(test::euler_characteristic(m) == 1);
+    // Mean edge length in bands by the distance of the edge's midpoint from the focus circle.
+    double near_sum = 0, far_sum = 0;
+    int near_count = 0, far_count = 0;
+    std::set<std::pair<int, int>> edges;
+    for (int f = 0; f < m.num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int u = m.F(f, k), v = m.F(f, (k + 1) % 3);
+        if (!edges.insert({std::min(u, v), std::max(u, v)}).second) continue;
+        const double r = 0.5 * (m.V.row(u) + m.V.row(v)).norm(), length = (m.V.row(u) - m.V.row(v)).norm();
+        if (std::abs(r - rho) < 0.005) near_sum += length, ++near_count;
+        if (r < rho - 0.035) far_sum += length, ++far_count;
+      }
+    const double near = near_sum / near_count, far = far_sum / far_count;
+    const Quality q = quality(m);
+    INFO("seed " << seed << ": " << m.num_vertices() << " vertices, mean edge near rho " << near << " m, far " << far
+                 << " m, min angle " << q.min_angle_degrees << ", aspect median " << percentile(q.aspect, 0.5)
+                 << ", p99 " << percentile(q.aspect, 0.99) << ", max " << q.aspect.back());
+    // Targets: 0.0025 m within ratio·width = 7.5 mm of rho, 0.01 m beyond 30 mm; measured 0.00251 and 0.0102 m
+    // (seed 2). 15 % and 10 %: the uniform meshes' mean edge is within 2 % of the target, the grading adds the
+    // transition.
+    CHECK(near == Approx(0.0025).epsilon(0.15));
+    CHECK(far == Approx(h0).epsilon(0.1));
+    CHECK(q.min_angle_degrees > 18.0);  // measured 26.3–29.9° over seeds 1–3 at this slope (1/3)
+    CHECK(percentile(q.aspect, 0.99) < 1.7);
+  }
 }
 
 TEST_CASE("unstructured generators refuse bad parameters with the valid range", "[mesh]") {
@@ -358,5 +371,32 @@ TEST_CASE("unstructured meshes do not depend on the unit of length", "[mesh]") {
     TriangleMesh in_units = r;  // areas of 1e-400 underflow: check the orientation in units of `unit`
     in_units.V /= unit;
     require_flat_and_up(in_units);
+  }
+}
+
+// Hidden (run by name: test_mesh "[unstructured-large]" -s): the numbers of docs/scenes.md, "Unstructured meshes",
+// at ~100 000 vertices, with the generation time. Kept out of the default run for its ~5 s.
+TEST_CASE("unstructured meshes at 100 000 vertices: quality and time", "[.][unstructured-large]") {
+  struct Case {
+    const char* name;
+    std::function<TriangleMesh()> make;
+  };
+  const Case cases[] = {
+      {"rectangle 1 x 1 m, 3.4 mm", [] { return make_unstructured_rectangle(1.0, 1.0, 0.0034, 1); }},
+      {"disk R 0.15 m, 0.85 mm", [] { return make_unstructured_disk(0.15, 0.00085, 1); }},
+      {"graded disk R 0.15 m, 1.1 mm, {0.09, 0.0033, 0.25}",
+       [] { return make_unstructured_disk(0.15, 0.0011, 1, RadialSizing{0.09, 0.0033, 0.25}); }},
+  };
+  for (const Case& c : cases) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const TriangleMesh m = c.make();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Quality q = quality(m);
+    WARN(c.name << ": " << m.num_vertices() << " vertices in " << seconds << " s; min angle "
+                << q.min_angle_degrees << " deg, aspect median " << percentile(q.aspect, 0.5) << ", p99 "
+                << percentile(q.aspect, 0.99) << ", max " << q.aspect.back());
+    REQUIRE_NOTHROW(validate_mesh(m));
+    CHECK(q.min_angle_degrees > 20.0);
+    CHECK(percentile(q.aspect, 0.99) < 1.65);
   }
 }

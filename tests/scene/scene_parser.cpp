@@ -276,7 +276,8 @@ TEST_CASE("Scene parser: the unstructured generators, their keys and their error
   const auto mesh_error = [](const std::string& mesh) {
     return error_of(R"({"mesh": )" + mesh + R"(, "energies": [{"model": "stvk"}]})");
   };
-  CHECK_THAT(mesh_error(R"({"generator": "unstructured-rectangle", "width": 0.5, "height": 0.25, "edge_length": 0.25})"),
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-rectangle", "width": 0.5, "height": 0.25,
+                            "edge_length": 0.25})"),
              Contains("mesh.edge_length") && Contains("0.125"));
   CHECK_THAT(mesh_error(R"({"generator": "unstructured-rectangle", "width": 0})"), Contains("mesh.width"));
   CHECK_THAT(mesh_error(R"({"generator": "unstructured-rectangle", "seed": -1})"), Contains("mesh.seed"));
@@ -284,7 +285,8 @@ TEST_CASE("Scene parser: the unstructured generators, their keys and their error
              Contains("unknown key") && Contains("nx"));
   CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "radius": 0.25, "edge_length": 0.25})"),
              Contains("mesh.edge_length") && Contains("0.125"));
-  CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "grading": {"radius": 0.2, "width": 0.1, "ratio": 0.5}})"),
+  CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk",
+                            "grading": {"radius": 0.2, "width": 0.1, "ratio": 0.5}})"),
              Contains("mesh.grading.radius") && Contains("0.2"));
   CHECK_THAT(mesh_error(R"({"generator": "unstructured-disk", "edge_length": 0.01,
                             "grading": {"radius": 0.09, "width": 0.01, "ratio": 0.5}})"),
