@@ -374,9 +374,9 @@ TEST_CASE("unstructured meshes do not depend on the unit of length", "[mesh]") {
   }
 }
 
-// Hidden (run by name: test_mesh "[unstructured-large]" -s): the numbers of docs/scenes.md, "Unstructured meshes",
+// Hidden (run by name: test_mesh "[.unstructured-large]" -s): the numbers of docs/scenes.md, "Unstructured meshes",
 // at ~100 000 vertices, with the generation time. Kept out of the default run for its ~5 s.
-TEST_CASE("unstructured meshes at 100 000 vertices: quality and time", "[.][unstructured-large]") {
+TEST_CASE("unstructured meshes at 100 000 vertices: quality and time", "[.unstructured-large]") {
   struct Case {
     const char* name;
     std::function<TriangleMesh()> make;
