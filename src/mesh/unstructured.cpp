@@ -37,6 +37,7 @@ struct Domain {
   Points2 boundary;
   std::function<double(const Eigen::Vector2d&)> h;
   double h_max;
+  double max_points;  // the vertex bound (unstructured_*_vertex_bound): more is a bug
   std::function<double(const Eigen::Vector2d&)> distance_inside;  // < 0 outside
   Eigen::Vector2d lo, hi;                                         // bounding box
 };
@@ -97,6 +98,8 @@ std::vector<Eigen::Vector2d> poisson_interior(const Domain& d, unsigned seed) {
       const double r = kPoissonRadius * d.h(x);
       if (dist < kBoundaryMargin * r || !no_conflict(x, r)) continue;
       add(x, r);
+      if (static_cast<double>(pts.size()) > d.max_points)  // cannot happen for a valid domain: a guard, not a limit
+        throw PreconditionError("unstructured mesh: the Poisson-disk sampling exceeded its vertex bound (a bug)");
       active.push_back(static_cast<int>(pts.size()) - 1);
       placed = true;
     }
@@ -175,9 +178,14 @@ TriangleMesh generate(const Domain& d, unsigned seed) {
   return mesh;
 }
 
+// Lengths in [1e-280, 1e280] m: the ratios to the edge length are bounded by the vertex limit, so in the units
+// of `unit_scale` every coordinate is then a normal double far from overflow (a subnormal edge length would make
+// the scale itself overflow).
+constexpr double kMinLength = 1e-280, kMaxLength = 1e280;
+
 void require_length(const char* function, const char* name, double value, double max, const char* max_text) {
-  if (!(std::isfinite(value) && value > 0.0 && value <= max))
-    throw ParameterError(detail::concat(function, ": ", name, " = ", value, " is invalid; valid: a finite length > 0",
+  if (!(value >= kMinLength && value <= kMaxLength && value <= max))
+    throw ParameterError(detail::concat(function, ": ", name, " = ", value, " is invalid; valid: a length in [1e-280, 1e280]",
                                         max_text, " (metres)"));
 }
 
@@ -227,6 +235,7 @@ TriangleMesh rectangle_in_units(double width, double height, double edge_length,
   for (int j = ny; j > 0; --j) d.boundary.row(row++) << 0.0, j * height / ny;
   d.h = [edge_length](const Eigen::Vector2d&) { return edge_length; };
   d.h_max = edge_length;
+  d.max_points = unstructured_rectangle_vertex_bound(width, height, edge_length);
   d.distance_inside = [width, height](const Eigen::Vector2d& x) {
     return std::min({x.x(), width - x.x(), x.y(), height - x.y()});
   };
@@ -247,6 +256,7 @@ TriangleMesh disk_in_units(double radius, double edge_length, unsigned seed,
   }
   d.h = [edge_length, sizing](const Eigen::Vector2d& x) { return radial_edge_length(x.norm(), edge_length, sizing); };
   d.h_max = edge_length;
+  d.max_points = disk_vertex_bound_in_units(radius, edge_length, sizing);
   // The distance to the inscribed polygon is at least the distance to its incircle, radius·cos(π/nb).
   const double inradius = radius * std::cos(std::numbers::pi / nb);
   d.distance_inside = [inradius](const Eigen::Vector2d& x) { return inradius - x.norm(); };
@@ -275,9 +285,8 @@ double unstructured_disk_vertex_bound(double radius, double edge_length, const s
 
 TriangleMesh make_unstructured_rectangle(double width, double height, double edge_length, unsigned seed) {
   constexpr const char* fn = "make_unstructured_rectangle";
-  const double inf = std::numeric_limits<double>::max();
-  require_length(fn, "width", width, inf, "");
-  require_length(fn, "height", height, inf, "");
+  require_length(fn, "width", width, kMaxLength, "");
+  require_length(fn, "height", height, kMaxLength, "");
   require_length(fn, "edge_length", edge_length, 0.5 * std::min(width, height), " and <= min(width, height)/2");
   require_vertex_count(fn, unstructured_rectangle_vertex_bound(width, height, edge_length));
   const double s = unit_scale(edge_length);
@@ -289,7 +298,7 @@ TriangleMesh make_unstructured_rectangle(double width, double height, double edg
 TriangleMesh make_unstructured_disk(double radius, double edge_length, unsigned seed,
                                     const std::optional<RadialSizing>& sizing) {
   constexpr const char* fn = "make_unstructured_disk";
-  require_length(fn, "radius", radius, std::numeric_limits<double>::max(), "");
+  require_length(fn, "radius", radius, kMaxLength, "");
   require_length(fn, "edge_length", edge_length, 0.5 * radius, " and <= radius/2");
   if (sizing) {
     if (!(sizing->focus_radius >= 0.0 && sizing->focus_radius <= radius))

@@ -48,8 +48,8 @@ double radial_edge_length(double r, double edge_length, const std::optional<Radi
 /// side); the interior vertices follow. About 1.15·width·height/edge_length² vertices (an equilateral lattice's
 /// density); `unstructured_rectangle_vertex_bound` bounds the count before generating.
 ///
-/// \param width, height  metres, finite and > 0
-/// \param edge_length    metres, finite, > 0 and <= min(width, height)/2
+/// \param width, height  metres, in [1e-280, 1e280]
+/// \param edge_length    metres, in [1e-280, min(width, height)/2]
 /// \param seed           the random seed: the same seed gives the same mesh, another seed another mesh
 TriangleMesh make_unstructured_rectangle(double width, double height, double edge_length, unsigned seed = 1);
 
@@ -59,8 +59,8 @@ TriangleMesh make_unstructured_rectangle(double width, double height, double edg
 /// Vertices 0..B−1 are on the circle, at angles 2πk/B counter-clockwise from +x, B = max(8, round(2π·radius /
 /// h(radius))): the mesh covers the inscribed B-gon exactly. The interior vertices follow.
 ///
-/// \param radius       metres, finite and > 0
-/// \param edge_length  h0, metres, finite, > 0 and <= radius/2
+/// \param radius       metres, in [1e-280, 1e280]
+/// \param edge_length  h0, metres, in [1e-280, radius/2]
 /// \param seed         the random seed, as for the rectangle
 /// \param sizing       optional radial refinement (`RadialSizing`); its fields are range-checked
 TriangleMesh make_unstructured_disk(double radius, double edge_length, unsigned seed = 1,

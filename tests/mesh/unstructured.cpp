@@ -319,7 +319,10 @@ TEST_CASE("the graded unstructured disk is finer near the focus circle", "[mesh]
 
 TEST_CASE("unstructured generators refuse bad parameters with the valid range", "[mesh]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  REQUIRE_THROWS_WITH(make_unstructured_rectangle(0.0, 1.0, 0.1), Contains("width = 0") && Contains("> 0"));
+  REQUIRE_THROWS_WITH(make_unstructured_rectangle(0.0, 1.0, 0.1), Contains("width = 0") && Contains("[1e-280, 1e280]"));
+  // A subnormal edge length (its unit scale would overflow) and lengths near the double range's ends.
+  REQUIRE_THROWS_WITH(make_unstructured_rectangle(1e-309, 1e-309, 1e-310), Contains("width"));
+  REQUIRE_THROWS_WITH(make_unstructured_disk(1e300, 1e299), Contains("radius"));
   REQUIRE_THROWS_WITH(make_unstructured_rectangle(1.0, nan, 0.1), Contains("height"));
   REQUIRE_THROWS_WITH(make_unstructured_rectangle(1.0, 0.5, 0.375), Contains("edge_length = 0.375") &&
                                                                        Contains("min(width, height)/2"));
