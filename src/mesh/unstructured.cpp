@@ -18,8 +18,8 @@ namespace {
 using detail::Points2;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// Poisson-disk radius over target edge length: a maximal sampling with radius r has Delaunay edges of ~1.25 r on
-// average, so 0.8 gives edges of about h (calibrated by the mean-edge test in tests/mesh/unstructured.cpp).
+// Poisson-disk radius over target edge length. The smoothed meshes' mean edge is ~1.37 r (measured: 0.8 gave
+// 1.10 h), so 0.73 gives edges of about h (1.00–1.02 h: the mean-edge check in tests/mesh/unstructured.cpp).
 constexpr double kPoissonRadius = 0.73;
 constexpr int kDartsPerPoint = 30;     // Bridson's k: candidates tried around an active point before retiring it
 constexpr double kBoundaryMargin = 0.5;  // interior points stay >= 0.5 r(x) from the outline

@@ -5,12 +5,13 @@
 /// metres; the meshes lie in the z = 0 plane, counter-clockwise (normals +z), and pass `validate_mesh`.
 ///
 /// How: boundary vertices evenly spaced on the outline; interior points by Poisson-disk sampling (Bridson's
-/// dart throwing from the boundary inwards, radius 0.8·h(x) for the target edge length h(x)) from the seed; the
+/// dart throwing from the boundary inwards, radius 0.73·h(x) for the target edge length h(x)) from the seed; the
 /// Delaunay triangulation of all of them (detail/delaunay.hpp: exact predicates, so it is deterministic); then
-/// kSmoothingRounds rounds of smoothing — each interior vertex moves, one after the other, to the
-/// sizing-weighted average of the centroids of its triangles, unless that would flatten one of them — each
-/// followed by a new Delaunay triangulation. A seed gives the same mesh with every standard library (the random
-/// numbers are std::mt19937's raw output, which the standard fixes; no std distributions).
+/// four rounds of smoothing — each interior vertex moves, one after the other, to the sizing-weighted average of
+/// the centroids of its triangles, unless that would flatten one of them — each followed by a new Delaunay
+/// triangulation. A seed gives the same mesh with every standard library (the random numbers are
+/// std::mt19937_64's raw output, which the standard fixes; no std distributions), up to the last bits of the
+/// maths library's cos and sin.
 ///
 /// Quality (tests/mesh/unstructured.cpp asserts it; docs/scenes.md, "Unstructured meshes", has the table and the
 /// commands). Uniform meshes, seeds 1–8, rectangle 1 × 0.6 m at 0.05 m and disk R = 0.15 m at 0.01 m (≈ 310 and
