@@ -236,8 +236,9 @@ Faces delaunay_in_convex_polygon(const Points2& points, int num_boundary) {
   std::vector<int> order(n - num_boundary - 1);
   std::iota(order.begin(), order.end(), num_boundary + 1);
   std::vector<std::uint64_t> key(n);
-  for (int i : order) key[i] = hilbert_index(std::uint32_t(grid[i].x >> (kGridBits - 16)) & 0xffffu,
-                                             std::uint32_t(grid[i].y >> (kGridBits - 16)) & 0xffffu);
+  // The top 16 of the 31 bits (a coordinate can be 2^30 itself: clamped into the curve's last cell).
+  const auto cell = [](I64 c) { return std::uint32_t(std::min<I64>(c >> (kGridBits - 16), 0xffff)); };
+  for (int i : order) key[i] = hilbert_index(cell(grid[i].x), cell(grid[i].y));
   std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] != key[b] ? key[a] < key[b] : a < b; });
 
   Triangulation dt(grid);
