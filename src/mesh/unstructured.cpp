@@ -24,7 +24,7 @@ constexpr double kPoissonRadius = 0.73;
 constexpr int kDartsPerPoint = 30;     // Bridson's k: candidates tried around an active point before retiring it
 constexpr double kBoundaryMargin = 0.5;  // interior points stay >= 0.5 r(x) from the outline
 constexpr int kSmoothingRounds = 4;
-// Vertex density of an equilateral lattice of edge h is 2/(√3 h²); the generated meshes have at most ~1.1 times
+// Vertex density of an equilateral lattice of edge h is 2/(√3 h²); the generated meshes have at most ~1.14 times
 // it (measured over seeds and sizes); the bounds add a 1.5× margin and the boundary.
 constexpr double kLatticeDensity = 2.0 / 1.7320508075688772;
 constexpr double kBoundMargin = 1.5;
