@@ -17,3 +17,11 @@ target_link_libraries(bench_linear_solvers PRIVATE bendlab_solvers benchmark::be
 # the registry, one thread, on the sheet of model_sheet.hpp.
 add_executable(bench_models model_elements.cpp)
 target_link_libraries(bench_models PRIVATE bendlab_energies benchmark::benchmark)
+
+# The cost of one AD Hessian at -O0 against the build type's optimisation (docs/design.md, "Build facts"): the
+# reason the build defaults to Release. A plain program (no Google Benchmark), built twice from one source.
+add_executable(bench_optimization optimization_level.cpp)
+target_link_libraries(bench_optimization PRIVATE bendlab_options)
+add_executable(bench_optimization_O0 optimization_level.cpp)
+target_link_libraries(bench_optimization_O0 PRIVATE bendlab_options)
+target_compile_options(bench_optimization_O0 PRIVATE -O0)
