@@ -5,7 +5,7 @@ project(bendlab VERSION 0.1.0 LANGUAGES CXX)
 # Build type and language
 # ---------------------------------------------------------------------------
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  # Jet code at -O0 is ~100x slower than at -O3 (../shared/TOOLCHAIN.md): Release unless asked otherwise.
+  # AD code at -O0 is over 10x slower than optimised (docs/design.md, "Build facts"): Release unless asked otherwise.
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_STANDARD 20)
@@ -41,7 +41,7 @@ endif()
 # Dependencies (all Debian packages; scripts/setup installs them)
 # ---------------------------------------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Ceres REQUIRED)              # Jets (header-only part) now; solvers later
+find_package(Ceres REQUIRED)              # Jets everywhere (header-only); the solver library in src/solvers
 find_package(OpenMP REQUIRED)
 find_package(tinyobjloader REQUIRED)      # OBJ reading
 find_package(nlohmann_json 3 REQUIRED)    # --json output of the tool

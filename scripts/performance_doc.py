@@ -105,8 +105,8 @@ def element_section(data, path, title):
         psd.append(f"{(a - b) / b:.2f}" if a and b else "—")
     lines.append(f"| PSD cost, core: (Hessian+PSD − Hessian) / Hessian | {psd[0]} | {psd[1]} | ≤ 0.5 |")
     lines += ["", "All strategies share one translation unit in bench_elements, where GCC inlines Jet code less "
-              "than in a model's own TU (TOOLCHAIN.md), so the nested-Jet numbers here are higher than they would "
-              "be alone. The fixtures are randomly deformed elements with both tension and compression, so their "
+              "than in a model's own TU (docs/design.md, \"Build facts\"), so the nested-Jet numbers here are "
+              "higher than they would be alone. The fixtures are randomly deformed elements with both tension and compression, so their "
               "Hessians in edge vectors / F are indefinite and the Cholesky test never spares the eigen-solve of "
               "the `psd/` rows (which is what the core paid before the primitives; it now projects ψ″ (1 × 1) or "
               "the 3 × 3 ∇²ψ(C) and a 2 × 2 stress, core/primitives.hpp)."]

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Shared geometry of all energies and discrete operators, templated on the scalar type (double, Jet, nested Jet), written once:
+/// Shared geometry of all energies and discrete operators, templated on the scalar type (double, Jet, SecondOrder), written once:
 /// vector algebra without Eigen reductions (see scalar.hpp for why), the signed dihedral angle of a hinge,
 /// triangle areas, cotangents and rest frames. Units: lengths in metres, angles in radians.
 
@@ -42,7 +42,7 @@ T norm(const Vec3<T>& a) {
 /// θ = atan2((N0 × N1)·ê, N0·N1) with the unnormalised normals N0 = e × a of face (x0, x1, x2) and
 /// N1 = b × e of face (x1, x0, x3). θ = 0 for a flat hinge, θ > 0 for a fold away from the side the normals
 /// point to (a convex edge of a closed mesh with outward normals). atan2 rather than acos: acos is unsigned and
-/// its derivative is infinite at θ = 0, the rest state of flat cloth (../shared/MODELS.md §0.2).
+/// its derivative is infinite at θ = 0, the rest state of flat cloth.
 /// Undefined (NaN) only when a triangle is degenerate (N0 = 0 or N1 = 0) or e = 0.
 template <class T>
 T hinge_angle(const Vec3<T>& e, const Vec3<T>& a, const Vec3<T>& b) {

@@ -1,5 +1,5 @@
-# Each energy lives in its own translation unit (its explicit Term<E> instantiation): GCC stops inlining Jet
-# code when many kernels share a TU, which made the same code ~5x slower (../shared/TOOLCHAIN.md).
+# Each energy lives in its own translation unit (its explicit Term<E> instantiation): GCC's inlining limits are
+# per TU, and the AD code is fast only when inlined (docs/design.md, "Build facts").
 add_library(bendlab_energies
   core/coloring.cpp
   core/derivative_check.cpp
@@ -40,7 +40,8 @@ add_library(bendlab_energies
   registry.cpp
 )
 target_link_libraries(bendlab_energies PUBLIC bendlab_mesh bendlab_options OpenMP::OpenMP_CXX)
-# One-ring models (core/ring_term.hpp): the nested-Jet variable vector of the valence-12 bucket is ~400 KB, above
-# Eigen's 128 KB compile-time check on fixed-size stack objects (the stack itself is large enough: 8 MB threads).
+# One-ring models (core/ring_term.hpp): the second-order variable vector of the valence-12 bucket, 36 ×
+# SecondOrder<36> = 202 464 bytes, is above Eigen's 131 072-byte compile-time check on fixed-size stack objects;
+# still needed (umbrella.cpp fails to compile without it). The stack itself is large enough: 8 MB threads.
 set_source_files_properties(bending/etzmuss.cpp bending/mean_curvature.cpp bending/umbrella.cpp
   PROPERTIES COMPILE_DEFINITIONS EIGEN_STACK_ALLOCATION_LIMIT=2097152)

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// Calibration of bending models on the rolled cylinder: a flat sheet rolled isometrically onto a cylinder of
-/// radius R has Kirchhoff energy (D/2)(1/R²)·Area (../shared/MODELS.md §0.1); the ratio of a model's energy to it
-/// says how well the model's constants are calibrated on that triangulation and bending direction.
+/// radius R has Kirchhoff energy (D/2)(1/R²)·Area (docs/design.md, "Calibration and conventions"); the ratio of a
+/// model's energy to it says how well the model's constants are calibrated on that triangulation and bending
+/// direction.
 
 #include <optional>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The hard cases every model is run through (../shared/DESIGN.md, Hard cases), and what each model does on each:
+/// The hard cases every model is run through (docs/robustness.md), and what each model does on each:
 /// works (finite energy and derivatives, derivative check passes where it applies) or stops with a clear
 /// bendlab::Error naming the element. A silent NaN is a failure. `bendlab robustness` prints the table.
 

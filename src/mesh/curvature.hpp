@@ -5,7 +5,7 @@
 /// umbrella operator of Taubin, "A signal processing approach to fair surface design" (SIGGRAPH 95).
 ///
 /// Two layers:
-///  - **One-ring kernels**, templated on the scalar (double, ceres::Jet<double, N>, nested Jets), so that bending
+///  - **One-ring kernels**, templated on the scalar (double, ceres::Jet<double, N>, SecondOrder<N>), so that bending
 ///    energies (MDSB03, EKS03, Tau95) evaluate them under AD on the positions of one vertex and its neighbours.
 ///    They follow the scalar rules of common/scalar.hpp (unqualified math, floating literals, no Eigen reductions).
 ///  - **Mesh-level functions** in double (curvature.cpp): the sparse cotangent Laplacian, lumped areas, angle

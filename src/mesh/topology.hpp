@@ -11,7 +11,7 @@
 namespace bendlab {
 
 /// An interior edge with its two incident triangles, in the one orientation every hinge model uses
-/// (../shared/MODELS.md §0.2):
+/// (docs/design.md, "The hinge and its angle"):
 ///
 ///            v2
 ///           /  \    .

@@ -167,7 +167,8 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
   const BuiltScene& b = *built;
   if (scene.outputs.obj) write_obj(dir + "rest.obj", b.rest);
 
-  // E h/D·ℓ² (ℓ the mean rest edge): the dimensionless stiffness ratio that makes cloth stiff (../shared/FABRICS.md).
+  // E h/D·ℓ² (ℓ the mean rest edge): the dimensionless stiffness ratio that makes cloth stiff:
+  // membrane over bending stiffness has units 1/m², and the mesh's edge length makes it a pure number.
   const double edge = mean_edge_length(b.rest, b.topology);
   nlohmann::json result{{"scene", scene.name},
                         {"vertices", b.rest.num_vertices()},

@@ -3,8 +3,8 @@
 /// The linear shell obstacle course: square Kirchhoff plates (Timoshenko & Woinowsky-Krieger), the Scordelis–Lo
 /// roof, the pinched cylinder with rigid diaphragms and the pinched hemisphere with an 18° hole (Belytschko et al.,
 /// CMAME 51, 1985; MacNeal & Harder, FEAD 1, 1985), each as a mesh, fixed DOFs, a load and one measured
-/// displacement with its published reference value (../shared/BENCHMARKS.md). A problem is solved with the
-/// `stvk` membrane plus any bending model of the registry, by Newton at a small load factor (the linear response).
+/// displacement with its published reference value and where that value comes from (`source`). A problem is solved with
+/// the `stvk` membrane plus any bending model of the registry, by Newton at a small load factor (the linear response).
 /// All problems are full models (no symmetry planes): every model of the registry that can represent free edges
 /// and a curved rest state runs on them unchanged.
 

@@ -8,8 +8,8 @@
 /// uniform line load. The `stvk` membrane plus a bending model of the registry, load stepping
 /// (solvers/continuation.hpp); for COS00 the membrane is COS00-membrane (shell_solve_options_for), the
 /// displacements those of the control vertices. The clamp holds two rows of vertices (x = −L/nx and x = 0), as in
-/// the plate problems of shell_course.hpp. Reference at P_max (Sze et al. 2004, ABAQUS S4R;
-/// ../shared/BENCHMARKS.md): tip −u = 3.286, w = 6.698; the whole tabulated path: sze_cantilever_reference.
+/// the plate problems of shell_course.hpp. Reference at P_max (Sze et al. 2004, ABAQUS S4R):
+/// tip −u = 3.286, w = 6.698; the whole tabulated path: sze_cantilever_reference.
 
 #include <string>
 #include <vector>
@@ -26,7 +26,7 @@ struct SzeReferencePoint {
 /// The tabulated cantilever path (P/P_max = 0, 0.05, ..., 1; −u, w at the tip; P_max = 4): Sze, Liu & Lo, FEAD 40
 /// (2004) 1551–1569, table of the cantilever under end shear force (ABAQUS S4R, 16 × 1 mesh), as transcribed in
 /// MBDyn's test data tests/plates/sze2004/sze31/sze31_ref.dat (github.com/zanoni-mbdyn/MBDyn); its P_max row is
-/// the 3.286, 6.698 of ../shared/BENCHMARKS.md.
+/// tip −u = 3.286, w = 6.698.
 const std::vector<SzeReferencePoint>& sze_cantilever_reference();
 
 /// The tabulated slit annular plate path (P/P_max = 0 ... 1 in 23 rows; W_A, W_B; P_max = 0.8 per unit length):
@@ -62,7 +62,7 @@ struct SlitPlatePoint {
 /// Sze, Liu & Lo (2004) slit annular plate under a line force: R_i = 6, R_o = 10, h = 0.03, E = 21e6, ν = 0; one
 /// side of the radial slit clamped (two held rows of vertices), the other loaded by a vertical line force up to
 /// 0.8 per unit length (a dead load, trapezoidal nodal shares). `n_radial` cells across the width, `n_around` cells
-/// around; `steps` equal load steps. Reference at P_max (ABAQUS S4R; ../shared/BENCHMARKS.md): W_A = 13.891,
+/// around; `steps` equal load steps. Reference at P_max (Sze et al. 2004, ABAQUS S4R): W_A = 13.891,
 /// W_B = 17.528. Throws ParameterError for n_radial < 2 or n_around < 8.
 std::vector<SlitPlatePoint> sze_slit_annulus_path(const std::string& model_id, int n_radial, int n_around,
                                                   int steps = 40);

@@ -1,6 +1,6 @@
 # Static and dynamic solvers (issue 3). Ceres (the solver part, with glog) and NLopt are linked here only.
 find_package(NLopt CONFIG REQUIRED PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
-# CHOLMOD has no CMake config or pkg-config file (../shared/TOOLCHAIN.md).
+# CHOLMOD has no CMake config or pkg-config file on Debian 12 (docs/design.md, "Build facts").
 find_path(BENDLAB_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(BENDLAB_CHOLMOD_LIBRARY cholmod REQUIRED)
 # Spectra (libspectra-dev) is header-only.

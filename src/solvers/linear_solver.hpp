@@ -29,7 +29,7 @@ LinearSolverType linear_solver_from_string(const std::string& name);
 struct LinearSolverOptions {
   /// Which solver. Default CholmodSupernodalLLT: the fastest factorization measured on cloth Hessians here
   /// (stvk + GH+03 sheets, 3×3 blocks: 0.46 s vs 0.78 s simplicial at 30 k DOFs, 8.3 s vs 47.7 s at 272 k;
-  /// docs/solvers.md, "Linear solver choice") — unlike the scalar 2-D Poisson problem of TOOLCHAIN.md.
+  /// docs/solvers.md, "Linear solver choice").
   LinearSolverType type = LinearSolverType::CholmodSupernodalLLT;
   /// CG only: stop when ‖A p − b‖ ≤ cg_tolerance·‖b‖. Default 1e-10 (an inexact Newton step with a 1e-10
   /// residual keeps quadratic convergence down to gradients 1e-10 times the current one).

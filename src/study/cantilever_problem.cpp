@@ -61,7 +61,7 @@ std::vector<int> CantileverProblem::resolutions(bool quick) const {
 std::optional<std::string> CantileverProblem::known_failure(const std::string& model) const {
   if (model == "CK02")
     return "Newton reaches its iteration limit in the load steps (measured); CK02's energy has a kink at d = L, "
-           "where the flexion spring switches from the buckled-arc law to the tension law (MODELS.md sec. 7), the "
+           "where the flexion spring switches from the buckled-arc law to the tension law (docs/models.md, CK02), the "
            "likely cause (not verified)";
   return std::nullopt;
 }
@@ -136,15 +136,15 @@ StudyRun CantileverProblem::run(const ModelInfo& model, const std::string& patte
 std::optional<std::string> CantileverProblem::error_must_fall(const std::string& model,
                                                               const std::string& pattern) const {
   // A thread model on the quad grid is, along each warp thread, a discrete elastica with the exact stiffness for
-  // bending about a grid axis (MODELS.md sec. 0.4, 7), and it has no coupling between warp and weft curvature
-  // (ν_eff = 0, as the material here): it converges to the elastica. Not asserted for the triangle models: their
-  // effective Poisson ratio is not 0 (MODELS.md sec. 7: −1/3 for the hinges on (E), 1 for the mean-curvature
+  // bending about a grid axis (docs/design.md, lattice identities), and it has no coupling between warp and weft
+  // curvature (ν_eff = 0, as the material here): it converges to the elastica. Not asserted for the triangle models:
+  // their effective Poisson ratio is not 0 (docs/design.md: −1/3 for the hinges on (E), 1 for the mean-curvature
   // models), so a strip free to curve across its width is softer by up to 1/(1 − ν_eff²) — measured here as a
   // bias that does not vanish with the mesh (docs/results/speed_vs_error.md).
   const bool thread = model == "BHW94" || model == "EWS96" || model == "EB00";
   if (pattern == "regular" && thread)
-    return "thread model: a discrete elastica with the exact axis stiffness and no warp-weft coupling (MODELS.md "
-           "sec. 0.4, 7)";
+    return "thread model: a discrete elastica with the exact axis stiffness and no warp-weft coupling "
+           "(docs/design.md, lattice identities)";
   return std::nullopt;
 }
 

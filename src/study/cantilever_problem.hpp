@@ -4,7 +4,7 @@
 /// one end, bending under its own weight; tip deflection against the heavy elastica (heavy_elastica.hpp).
 ///
 /// Material: E = 3e8 Pa, ν = 0, h = 0.5 mm, ρ_A = 0.2 kg/m² — ν = 0 so that the strip's stiffness EI = D·b has
-/// no wide-plate/narrow-beam ambiguity (BENCHMARKS.md: they differ by 1/(1−ν²)) and no anticlastic curvature.
+/// no wide-plate/narrow-beam ambiguity (D against E h³/12: they differ by 1/(1−ν²)) and no anticlastic curvature.
 /// Then α = ρ_A g L³/D = 5.02: the linear theory (α/8 = 0.63 L) overestimates the deflection by about a third,
 /// while the tip angle stays well short of vertical. The membrane (stvk, E h = 1.5e5 N/m) stretches by
 /// ρ_A g L/(E h) ≈ 3e-6: the inextensible reference is right to that order.

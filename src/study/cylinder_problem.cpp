@@ -62,8 +62,8 @@ StudyRun CylinderProblem::run(const ModelInfo& model, const std::string& pattern
 
 std::optional<std::string> CylinderProblem::error_must_fall(const std::string& model,
                                                             const std::string& pattern) const {
-  // Where ../shared/MODELS.md §7 (and the tables of docs/models.md) say the model's constant is exact, the ratio
-  // converges to 1 at first order in 1/n (the hinge-free boundary strip): its error must fall.
+  // Where docs/design.md ("Lattice identities") and the tables of docs/models.md say the model's constant is exact, the
+  // ratio converges to 1 at first order in 1/n (the hinge-free boundary strip): its error must fall.
   const auto [mesh_pattern, degrees] = split_direction(pattern);
   const bool axis = degrees == 0;
   const bool hinge = model == "GH+03" || model == "BWH+06";
@@ -71,11 +71,12 @@ std::optional<std::string> CylinderProblem::error_must_fall(const std::string& m
                                  model == "MDSB03" || model == "Tau95";
   const bool grid = model == "BHW94" || model == "EWS96" || model == "EB00" || model == "CK02";
   if (mesh_pattern == "equilateral" && equilateral_exact)
-    return "calibrated exactly on the equilateral lattice, every direction (MODELS.md sec. 0.4, 7)";
+    return "calibrated exactly on the equilateral lattice, every direction (docs/design.md, lattice identities)";
   if (mesh_pattern == "regular" && axis && hinge)
-    return "calibrated exactly on the right-isosceles lattice bent about a grid axis (MODELS.md sec. 0.4, 7)";
+    return "calibrated exactly on the right-isosceles lattice bent about a grid axis "
+           "(docs/design.md, lattice identities)";
   if (mesh_pattern == "regular" && axis && grid)
-    return "thread models are exact on the square grid bent about a grid axis (MODELS.md sec. 0.4, 7)";
+    return "thread models are exact on the square grid bent about a grid axis (docs/design.md, lattice identities)";
   return std::nullopt;
 }
 

@@ -12,9 +12,9 @@
 /// size of the ambiguity of a flat-rest bending model on a non-isometric deformation.
 ///
 /// This problem sees the Gaussian term 2(1−ν)κ1κ2, which the cylinder does not: a model with effective Poisson
-/// ratio ν_eff converges to the ratio (1+ν_eff)/(1+ν), e.g. (MODELS.md §7, ν = 0.3) the hinge models on the
-/// equilateral lattice (ν_eff = −1/3) to 0.51, the squared-mean-curvature models (ν_eff = 1) to 1.54, the
-/// thread models (no κ1κ2 coupling, ν_eff = 0) to 0.77; only a full Kirchhoff–Love model reaches 1.
+/// ratio ν_eff converges to the ratio (1+ν_eff)/(1+ν), e.g. (docs/design.md, "Calibration and conventions"; ν = 0.3)
+/// the hinge models on the equilateral lattice (ν_eff = −1/3) to 0.51, the squared-mean-curvature models (ν_eff = 1) to
+/// 1.54, the thread models (no κ1κ2 coupling, ν_eff = 0) to 0.77; only a full Kirchhoff–Love model reaches 1.
 
 #include <bendlab/study/study_problem.hpp>
 

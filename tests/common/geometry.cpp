@@ -27,7 +27,7 @@ TEST_CASE("hinge_angle is the signed fold angle, in the half-open interval from 
 }
 
 TEST_CASE("Jet gradient of hinge_angle equals the closed form", "[energies][core]") {
-  // Closed form (../shared/MODELS.md §0.2, equal to Bridson et al. 2003's u-vectors):
+  // Closed form (docs/design.md, "The hinge and its angle"; equal to Bridson et al. 2003's u-vectors):
   //   ∇x2 θ = −|e| N0/|N0|²,  ∇x3 θ = −|e| N1/|N1|²,
   //   ∇x0 θ = −(1−σ2)∇x2θ − (1−σ3)∇x3θ,  ∇x1 θ = −σ2∇x2θ − σ3∇x3θ,  σj = (xj − x0)·e/|e|².
   std::mt19937 rng(3);

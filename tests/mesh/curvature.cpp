@@ -459,7 +459,7 @@ TEST_CASE("the umbrella operator vanishes at interior vertices of flat regular g
 // Convergence (measured first; the numbers are in the comments and in docs/curvature.md)
 // ---------------------------------------------------------------------------------------------------------------
 //
-// What the literature says (../shared/BENCHMARKS.md): the cotangent mean curvature normal converges pointwise,
+// What the literature says: the cotangent mean curvature normal converges pointwise,
 // O(h²), on meshes whose stencils are (close to) centrally symmetric valence-6 stencils — smooth images of a
 // regular lattice (Xu, "Convergence of discrete Laplace–Beltrami operators over surfaces", Comput. Math. Appl.
 // 2004; also the mesh generators' regular tori and icospheres). On general meshes it does not converge pointwise

@@ -78,7 +78,7 @@ TEST_CASE("Every example scene parses, and runs at a small size", "[scene][examp
 }
 
 TEST_CASE("Cusick drape: the drape coefficient falls as the bending rigidity falls", "[scene][cusick]") {
-  // Four rigidities around the measured knits of ../shared/FABRICS.md (Wang et al. 2011: 3.6e-6 to 3.1e-5 N m).
+  // Four rigidities around the measured knits of Wang et al. 2011 (3.6e-6 to 3.1e-5 N m as B = ke/4, docs/scenes.md).
   // DC is a function of the bending length c = (B/(ρ_A g))^(1/3) against the 6 cm overhang; the four values
   // below span c = 1.1 … 3.0 cm. A stiffer fabric supports more of its overhang: DC must rise with B.
   const double rigidities[] = {2e-6, 5.8e-6, 1.6e-5, 4e-5};

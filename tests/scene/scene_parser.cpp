@@ -50,7 +50,7 @@ TEST_CASE("Scene parser: a minimal scene gets the documented defaults", "[scene]
 TEST_CASE("Scene parser: per-term material and the KES bending-rigidity unit", "[scene]") {
   const Scene s = parse_scene_text(scene_with(R"("material": {"bending_rigidity_kes": 0.059})",
                                               R"([{"model": "stvk"}, {"model": "GH+03", "material": {"bending_stiffness": 2e-5}}])"));
-  // 1 gf cm²/cm = 9.80665e-3 N × 1e-4 m² / 1e-2 m = 9.80665e-5 N m (../shared/FABRICS.md, Units).
+  // 1 gf cm²/cm = 9.80665e-3 N × 1e-4 m² / 1e-2 m = 9.80665e-5 N m (the KES-FB2 unit per unit width).
   CHECK(s.material.bending_stiffness() == Approx(0.059 * 9.80665e-5).epsilon(1e-15));
   CHECK(s.energies[0].material.bending_stiffness() == Approx(0.059 * 9.80665e-5).epsilon(1e-15));
   CHECK(s.energies[1].material.bending_stiffness() == 2e-5);

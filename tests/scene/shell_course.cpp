@@ -96,7 +96,7 @@ TEST_CASE("shell course: KL-midedge Scordelis-Lo roof approaches the Kirchhoff-L
 
 TEST_CASE("shell course: KL-midedge pinched hemisphere within the reference's spread", "[scene][shell-course]") {
   // 0.094 (MacNeal & Harder 1985) is computed for the closed hemisphere; sources use 0.093–0.0924 for the 18° hole,
-  // about 2 % (../shared/BENCHMARKS.md). Measured 0.9955 and 0.9883 at n = 8 and 16.
+  // about 2 %. Measured 0.9955 and 0.9883 at n = 8 and 16.
   for (int n : {8, 16}) {
     const ShellResult r = solve_shell_problem(pinched_hemisphere_problem(n), "KL-midedge");
     REQUIRE(r.converged);

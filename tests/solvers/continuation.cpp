@@ -123,7 +123,7 @@ TEST_CASE("Load stepping: a cantilever strip under an end moment rolls up into a
     REQUIRE(s.converged());
     const double theta = end_moment_angle(x, before_tip, tip, edge_params);  // relative to θ_ref
     state->reference_angle = theta;
-    // Closed form (Sze, Liu & Lo 2004; ../shared/BENCHMARKS.md): −u = L(1 − sin φ/φ), w = L(1 − cos φ)/φ.
+    // Closed form (Sze, Liu & Lo 2004): −u = L(1 − sin φ/φ), w = L(1 − cos φ)/φ.
     const double u = x[3 * tip] - (clamp_point[0] + length), w = x[3 * tip + 2];
     const double u_ref = -length * (1.0 - std::sin(phi) / phi), w_ref = length * (1.0 - std::cos(phi)) / phi;
     UNSCOPED_INFO("phi = " << phi << ": end rotation " << theta << ", u " << u << " (" << u_ref << "), w " << w

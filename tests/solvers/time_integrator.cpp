@@ -198,7 +198,7 @@ struct ClampedStrip {
 }  // namespace
 
 TEST_CASE("Force models: backward Euler and BDF2 run BMF03 and follow GH+03 at small angles", "[solvers][bmf03]") {
-  // BMF03 with k = 4D and GH+03 with k_B = D/6 have the same small-angle response (MODELS.md §GH+03 table); at
+  // BMF03 with k = 4D and GH+03 with k_B = D/6 have the same small-angle response (docs/models.md, BMF03); at
   // hinge angles ≲ 0.03 rad the forces differ by (sin(θ/2)/(θ/2) − 1) ≈ θ²/24 ≈ 4e-5 relative, plus the weight
   // change from membrane strain (≲ 1e-4 here), so the trajectories must agree to 1e-3 relative.
   for (IntegratorScheme scheme : {IntegratorScheme::BackwardEuler, IntegratorScheme::BDF2}) {

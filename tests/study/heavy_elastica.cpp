@@ -10,7 +10,7 @@
 using namespace bendlab;
 
 TEST_CASE("heavy elastica: small loads give the linear cantilever w = qL^4/(8EI)", "[study]") {
-  // Linear theory (BENCHMARKS.md: uniform load, w_tip = qL⁴/(8D)) is w/L = α/8; the geometric nonlinearity
+  // Linear theory (a cantilever strip under a uniform load: w_tip = qL⁴/(8D)) is w/L = α/8; the geometric nonlinearity
   // changes w/L by a relative O(α²): at α = 1e-4 that is ~1e-8 times a coefficient of order one, so 1e-6 leaves
   // a factor 100 of room while any error in the equation or the boundary conditions would show at O(1).
   const double alpha = 1e-4;

@@ -9,8 +9,8 @@
 /// angle, as here). E in J; k in J — no geometric weight, so the energy per unit area does not depend on the
 /// resolution of a uniform lattice, but does depend on the lattice type.
 /// Calibration: k = 2D/√3 (D in N·m): on the equilateral lattice Σ_e θ_e² per unit area is (√3/2)/R² on a
-/// cylinder of radius R in every direction (../shared/MODELS.md §0.4, checked by the calibration test), so the
-/// density is (√3/4)k/R² = D/(2R²). (On right-triangle meshes bent about a grid axis the same sum is 1/R², so
+/// cylinder of radius R in every direction (docs/design.md, "Lattice identities"; checked by the calibration test), so
+/// the density is (√3/4)k/R² = D/(2R²). (On right-triangle meshes bent about a grid axis the same sum is 1/R², so
 /// k = D would calibrate there; the catalogue keeps the equilateral constant, as for GH+03.)
 /// Stencil: hinge (x0, x1, x2, x3), edge x0–x1, apexes x2, x3 (mesh/topology.hpp); one variable, θ
 /// (core/primitives.hpp, HingeAngle).

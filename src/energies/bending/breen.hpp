@@ -11,10 +11,10 @@
 /// of thread the node stands for, w the rest width of the strip of sheet the thread carries (thread_rest.hpp),
 /// D in N·m, κ in 1/m, U in J. This is U = ℓ̄ ∫₀^κ M dκ' for the strip's moment M = D w κ.
 /// Calibration: D itself. On a square grid of spacing a bent about a grid axis U = ½ D a² κ² per interior node,
-/// exactly the Kirchhoff density D/(2R²) per cell (../shared/MODELS.md §1).
+/// exactly the Kirchhoff density D/(2R²) per cell (docs/design.md, "Lattice identities", (Q)).
 /// Biphasic law (Params::transition_curvature finite): Kawabata bending curves show a steep initial branch, then
 /// a linear one; the paper fitted its energy to such curves, with a fitting function not verified here. This is
-/// the bilinear stand-in of ../shared/MODELS.md §BHW94, per unit width, for the curvature deviation δ = |κ − κ̄|:
+/// a bilinear stand-in for it, per unit width, for the curvature deviation δ = |κ − κ̄|:
 /// \f[ M = B_0\,\delta\ (\delta \le \kappa_0), \qquad M = B_0\kappa_0 + B_1(\delta - \kappa_0)\ (\delta > \kappa_0),
 ///     \qquad U = \bar\ell\, w \int_0^\delta M\,d\kappa' \f]
 /// B0 = D (N·m), B1 (N·m), κ0 (1/m). The first branch is written in δ² (smooth at δ = 0; no smoothed |κ|

@@ -9,7 +9,7 @@
 /// N0 = E × (x2 − x0), N1 = (x3 − x0) × E of geometry.hpp's hinge_angle, s_j = (x_j − x0)·E/|E|², θ the signed
 /// dihedral angle (hinge_angle; sin(θ/2) carries its sign) and θ0 its rest value. u = −∇θ, so F is restoring.
 /// The weight |E|²/(|N0| + |N1|) is evaluated on the current geometry, so F is not the gradient of any energy.
-/// Units: k in J (N·m), F in N. Calibration k = 4D (../shared/MODELS.md §BMF03: the small-angle surrogate is
+/// Units: k in J (N·m), F in N. Calibration k = 4D (docs/models.md, BMF03: the small-angle surrogate is
 /// k|Ē|²Δθ²/(8(Ā0 + Ā1)), the ARCSim form, D/6 × 24/8 of GH+03's weight).
 /// Anisotropy: a per-hinge stiffness scale s_e by material direction (not verified against the paper's text, so
 /// implemented as documented parameters): s_e = c_warp (1 − (ê·w)²) + c_weft (ê·w)², ê the rest edge direction,
@@ -31,7 +31,7 @@ struct BridsonBendingForce {
   static constexpr int kNumVertices = 4;
 
   struct Params {
-    double k_bend;          ///< k in J; 4D calibrates the small-angle response (MODELS.md §BMF03)
+    double k_bend;          ///< k in J; 4D calibrates the small-angle response (docs/models.md, BMF03)
     double warp_scale = 1;  ///< c_warp, dimensionless: stiffness factor of hinges whose edge crosses the warp
     double weft_scale = 1;  ///< c_weft, dimensionless: factor of hinges whose edge runs along the warp
     Eigen::Vector3d warp = Eigen::Vector3d::UnitX();  ///< warp direction w in the rest state (unit)

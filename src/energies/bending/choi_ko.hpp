@@ -15,7 +15,7 @@
 /// the derivatives). CK02 fit κ(d) by a polynomial instead; its coefficients are not used.
 /// Calibration: k_b = D·w/2. Bent about a grid axis with radius R, a spring spans an arc 2a (a the spacing) whose
 /// chord gives s = a/R, κ = 1/R: E = ½(D a/2)(2a)/R² = (D/(2R²))·a², one spring per node per direction; the ½
-/// because two flexion springs overlap at every point of a line (../shared/MODELS.md §1).
+/// because two flexion springs overlap at every point of a line.
 /// The energy has a kink at d = L — C⁰, not C¹: its slope is −12 k_b/L² just below (E ≈ 12 k_b (L − d)/L²) and 0
 /// above. It is not smoothed (it is the model: the force jumps as the spring buckles), so a flat rest sheet sits on
 /// the kink of every spring; Newton methods see a jump in the force there.

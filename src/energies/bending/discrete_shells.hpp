@@ -7,8 +7,8 @@
 /// θ_e the signed dihedral angle of hinge e (geometry.hpp, hinge_angle), θ̄_e its rest value, |ē| the rest edge
 /// length, Ā0, Ā1 the rest areas of its two triangles. E in J; k_B in J.
 /// Calibration: k_B = D/6 (D = E h³/(12(1−ν²)) in N·m). On an equilateral lattice the energy per unit area is
-/// k_B(3κ1² + 3κ2² − 2κ1κ2) (../shared/MODELS.md §2), i.e. D/(2R²) on a cylinder of radius R in every direction;
-/// on other triangulations the constant differs — measured per pattern in docs/models.md.
+/// k_B(3κ1² + 3κ2² − 2κ1κ2) (docs/design.md, "Lattice identities"), i.e. D/(2R²) on a cylinder of radius R in every
+/// direction; on other triangulations the constant differs — measured per pattern in docs/models.md.
 /// Stencil: hinge (x0, x1, x2, x3), edge x0–x1, apexes x2, x3 (mesh/topology.hpp). A function of θ alone: the
 /// core differentiates it in θ and takes θ's derivatives in closed form (core/primitives.hpp, HingeAngle).
 /// Weaknesses: effective Poisson ratio −1/3 (wrong Gaussian-curvature response); triangulation dependent

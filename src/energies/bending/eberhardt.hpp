@@ -9,7 +9,7 @@
 /// (geometry.hpp, turning_angle_squared: the exact angle, smooth at the straight state), φ̄ its rest value, c in J
 /// (a constant per node: the paper's energy is a function of the angle alone), U in J.
 /// Calibration: c = D. On a square grid of spacing a bent about a grid axis a node turns by φ = a/R, so
-/// U = ½ D a²/R² = (D/(2R²))·a² per cell (../shared/MODELS.md §1). Because c does not see the cell size, grids with
+/// U = ½ D a²/R² = (D/(2R²))·a² per cell. Because c does not see the cell size, grids with
 /// non-square cells are miscalibrated by the aspect ratio (EB00 is the geometric version), and boundary threads
 /// count as full strips.
 /// The paper's energy is a piecewise-polynomial fit to Kawabata data with κ := φ/ℓ̄, and has hysteresis; neither

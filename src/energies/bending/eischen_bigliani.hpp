@@ -10,9 +10,9 @@
 /// width of the strip the thread carries (thread_rest.hpp), so EI (N·m²) is the strip's flexural rigidity;
 /// D in N·m, U in J.
 /// Calibration: EI = D·w. On a square grid of spacing a bent about a grid axis, φ = a/R and U = ½ D a²/R² per
-/// interior node (../shared/MODELS.md §1) — the EWS96 energy on square cells, but correct for non-square cells and
-/// for the half strips of boundary threads. The curvature normalisation κ = φ/ℓ̄ is an assumption
-/// (../shared/MODELS.md §8); the chapter's own discretisation is not verified.
+/// interior node (docs/design.md, "Lattice identities", (Q)) — the EWS96 energy on square cells, but correct for
+/// non-square cells and for the half strips of boundary threads. The curvature normalisation κ = φ/ℓ̄ is an assumption
+/// (not checked against the chapter); the chapter's own discretisation is not verified.
 /// Stencil: grid thread triple (x−, x0, x+) (grid_thread_triples); 6 edge-vector variables.
 /// Rest: as EWS96 (straight exactly; rest-curved with a kink through straight).
 /// Weaknesses: as BHW94 (ν = 0, no twist stiffness, half as stiff at 45°); undefined at a full fold-back.

@@ -2,7 +2,7 @@
 /// \file
 /// FEM (cotangent) Laplacian projected onto the vertex normals, after Etzmuß, Keckeisen & Straßer, "A fast finite
 /// element solution for cloth modelling", Pacific Graphics 2003 — model id `EKS03`. **A reconstruction**
-/// (../shared/MODELS.md §3 [R]; docs/models.md says what was and was not verified).
+/// (the paper text was not available; docs/models.md says what was and was not verified).
 ///
 /// \f[ E = \frac{k}{2} \sum_i \bar A_i\,\big(S_i - \bar S_i\big)^2, \qquad
 ///     S_i = \frac{\hat n_i \cdot (\bar L x)_i}{\bar A_i}, \quad

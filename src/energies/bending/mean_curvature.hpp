@@ -10,7 +10,7 @@
 /// cotangents and the *rest* mixed area Ā_M,i (obtuse-triangle rule; the switch is not smooth in x, so it is frozen
 /// at the rest state), n̂_i the unit area-weighted normal, S_i = κ1 + κ2 the signed curvature sum (1/m), S̄_i its
 /// rest value: non-flat rest shapes are supported, and the energy is rigid-motion invariant for any rest shape
-/// (the signed form (b) of ../shared/MODELS.md §3; the vector form |K − K̄|² is not, for curved rest).
+/// (the signed form; the vector form |K − K̄|² is not, for curved rest).
 /// E in J; k in J (N·m).
 /// Calibration: k = D. Where K is exact the density is (k/2)S², the Kirchhoff density (D/2)[S² − 2(1−ν)K_G] with
 /// ν_eff = 1: on a cylinder (K_G = 0) exact for any ν; on a sphere it misses the Gaussian term (docs/models.md).

@@ -23,7 +23,7 @@ QuadraticBending::Rest QuadraticBending::make_rest(const Eigen::Matrix<double, 1
   const Eigen::Vector3d a = x.segment<3>(6) - x.segment<3>(0);
   const Eigen::Vector3d b = x.segment<3>(9) - x.segment<3>(0);
   // Interior angles at x0 and x1: the ones at x1 are measured from −e (x0 − x1), not +e, which would flip their
-  // cotangents (../shared/MODELS.md §3, confirmed by the affine-annihilation test).
+  // cotangents (the affine-annihilation test of tests/energies/bending/quadratic_bending.cpp checks the signs).
   const double cot_a0 = cotangent<double>(e, a), cot_a1 = cotangent<double>(-e, a - e);
   const double cot_b0 = cotangent<double>(e, b), cot_b1 = cotangent<double>(-e, b - e);
   return Rest{{cot_a0 + cot_b0, -(cot_a0 + cot_a1), -(cot_b0 + cot_b1)}, 3.0 / (g.area0 + g.area1)};

@@ -11,11 +11,11 @@
 /// Only the normal component enters: it is what bending changes (on a uniform lattice bent isometrically, U is
 /// normal), it makes the energy invariant under rigid motions for any rest shape, and it does not charge the
 /// in-plane drift of U that tangential (membrane) distortion causes. The vector form |U − Ū|² of a flat rest
-/// sheet is not rotation invariant at boundary vertices, where Ū ≠ 0 (../shared/MODELS.md §3).
+/// sheet is not rotation invariant at boundary vertices, where Ū ≠ 0.
 /// Calibration: U has units of length, ~ℓ²S/4 on the equilateral lattice of edge ℓ (S = κ1 + κ2), so k depends on
 /// the resolution: k = 8√3 D/ℓ̄² with ℓ̄ the mean rest edge length of the mesh (exact on the equilateral lattice,
-/// ../shared/MODELS.md §3, Tau95). On other lattices the constant is off (right triangles: U = (a²/3)(S + H_xy)n̂,
-/// twist-dependent) — measured per pattern in docs/models.md.
+/// asserted by tests/energies/bending/umbrella.cpp). On other lattices the constant is off (right triangles: U =
+/// (a²/3)(S + H_xy)n̂, twist-dependent) — measured per pattern in docs/models.md.
 /// Stencil: vertex one-ring (core/ring_term.hpp), differentiated through the ring's edge vectors. Boundary
 /// vertices: the same formula on the open fan (U is then the mean of the fan's neighbours, which has an in-plane
 /// part that the projection removes; a corner fan of one face has U·n̂ ≡ 0).

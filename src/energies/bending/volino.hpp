@@ -2,8 +2,8 @@
 /// \file
 /// Volino, Courchesne & Magnenat-Thalmann circle-curvature hinge bending (P. Volino, M. Courchesne,
 /// N. Magnenat-Thalmann, "Versatile and efficient techniques for simulating cloth and other deformable objects",
-/// SIGGRAPH 1995) — model id `VCMT95`. A reconstruction (../shared/MODELS.md §2 [R]; docs/models.md says what
-/// was checked): the paper's curvature is that of the circle tangent to both triangle planes at distance d from
+/// SIGGRAPH 1995) — model id `VCMT95`. A reconstruction (the paper text was not available; docs/models.md says
+/// what was checked): the paper's curvature is that of the circle tangent to both triangle planes at distance d from
 /// the shared edge, r = d / tan(|θ|/2), capped at a maximum curvature.
 ///
 /// \f[ \kappa = \frac{\tan(\theta/2)}{d}, \quad d = c\,\min(\bar h_0, \bar h_1), \quad
@@ -14,7 +14,7 @@
 /// ½kv Āe κ(|θ|)². The cap is smooth (tanh) rather than a clamp, so the energy is C^∞ wherever tan(θ/2) is
 /// finite; κ_c ≈ κ(1 − κ²/(3κ_max²)) below the cap. Units: d in m, κ in 1/m, k_v in J (= N·m), E in J.
 /// Calibration: on the equilateral lattice (h = √3ℓ/2) θ ≈ 2dκ gives Σ ½kv Āe κ² = kv√3/(36c²)·θ² per hinge, so
-/// kv = 12c²D matches the GH+03/BW98 lattice weight D/√3 (../shared/MODELS.md §0.4).
+/// kv = 12c²D matches the GH+03/BW98 lattice weight D/√3 (docs/design.md, "Lattice identities").
 /// Stencil: hinge (x0, x1, x2, x3) (mesh/topology.hpp); one variable, θ (core/primitives.hpp, HingeAngle).
 /// Weaknesses: the paper's c and cap are not verified (c = 1/3 and κ_max = 1/thickness are this library's
 /// choices); tan(θ/2) is infinite at a full fold θ = ±π, where the energy is undefined (NaN derivative exactly

@@ -8,7 +8,7 @@
 namespace bendlab {
 
 /// Isotropic thin-sheet material. Every bending model maps these to its own constants so that it approaches the
-/// same Kirchhoff plate energy ∫ D/2 [(κ1+κ2)² − 2(1−ν)κ1κ2] dA (../shared/DESIGN.md, Units and calibration).
+/// same Kirchhoff plate energy ∫ D/2 [(κ1+κ2)² − 2(1−ν)κ1κ2] dA (docs/design.md, "Calibration and conventions").
 struct Material {
   double youngs_modulus = 2.0e6;  ///< E in Pa. Default: a woven cotton-like cloth, Eh = 1000 N/m at h = 0.5 mm.
   double poisson_ratio = 0.3;     ///< ν, dimensionless, in (−1, 0.5).

@@ -17,14 +17,16 @@
 /// How the varying valence meets the fixed stencils: `RingTerm<E>` sorts the rings into valence buckets
 /// (kRingBuckets: up to 4, 6, 8 and 12 neighbours) and holds one `Term<RingElement<E, N>>` per bucket. A ring of
 /// valence n ≤ N in bucket N is padded with N − n copies of its centre index, whose edge vectors are 0 and unused
-/// (their derivatives are exactly 0), so each bucket has one Jet width, 3N rounded up to a multiple of 4 (12, 20,
-/// 24, 36). Four buckets keep the compile time of a model to four nested-Jet instantiations, while below valence 9
-/// no ring pays more than two padded slots (valence 2 pays two, 3, 5 and 7 one); the 9–12 bucket covers the rare
-/// high valences. Its nested-Jet variable vector is ~400 KB, above Eigen's 128 KB compile-time limit on fixed-size
-/// objects, so the TUs that instantiate a RingTerm raise EIGEN_STACK_ALLOCATION_LIMIT (src/energies/CMakeLists.txt);
-/// an evaluation then needs ~1–2 MB of stack, well inside the 8 MB of the main and OpenMP threads.
+/// (their derivatives are exactly 0), so each bucket has 3N reduced variables (12, 18, 24, 36). Four buckets keep
+/// the compile time of a model to four instantiations of the derivative code, while below valence 9 no ring pays
+/// more than two padded slots (valence 2 pays two, 3, 5 and 7 one); the 9–12 bucket covers the rare high
+/// valences. Its Hessian scalar SecondOrder<36> (second_order.hpp) is 5624 bytes, so the vector of 36 seeded
+/// variables is 202 464 bytes, above Eigen's 131 072-byte compile-time limit on fixed-size objects: the TUs that
+/// instantiate a RingTerm raise EIGEN_STACK_ALLOCATION_LIMIT (src/energies/CMakeLists.txt; without it umbrella.cpp
+/// fails at Eigen's static assertion). The stack itself is large enough: g++ -fstack-usage gives the largest
+/// Hessian frame in umbrella.cpp 473 KB, well inside the 8 MiB of the main and OpenMP threads (docs/design.md).
 /// Valence 2 (a corner fan of one face) … 12 are supported; any other valence is refused with a MeshError
-/// naming the vertex — never a silent wrong answer (../shared/DESIGN.md).
+/// naming the vertex — never a silent wrong answer.
 /// The buckets are evaluated one after another, each with the colour-ordered parallel loop of Term, so results
 /// do not depend on the thread count.
 

@@ -18,8 +18,8 @@
 /// N + 6 with one corner of valence N; loop_patch.hpp), sorted by index, in size buckets 12, 18, 30 (padded with
 /// zero-weight copies of the first vertex), so that a term is three fixed-stencil Terms. Reduced variables: the 15
 /// surface derivatives (a1, a2, r,11, r,12, r,22) at the quadrature point, y = J q with the per-element constant
-/// J = W ⊗ I₃ (W the 5 derivative rows of the limit weights): the nested-Jet Hessian is 16 wide whatever the
-/// stencil size, and H = Jᵀ ∇²ψ J.
+/// J = W ⊗ I₃ (W the 5 derivative rows of the limit weights): the Hessian's second-order scalar runs over these
+/// 15 variables whatever the stencil size, and H = Jᵀ ∇²ψ J.
 /// Quadrature: one element per (face, quadrature point); one point at the centroid, weight ½ (COS00's choice), or
 /// the degree-2 three-point rule at (1/6,1/6), (2/3,1/6), (1/6,2/3), weights 1/6.
 /// Boundaries (loop_patch.hpp): point-reflected ghost vertices, eliminated. Simply supported: fix the boundary

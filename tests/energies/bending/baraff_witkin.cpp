@@ -58,7 +58,7 @@ TEST_CASE("BW98: one folded hinge has E = k/2 theta^2, independent of its size",
 }
 
 TEST_CASE("BW98: cylinder calibration converges on the equilateral lattice", "[energies][bending]") {
-  // k = 2D/√3 from Σθ² per unit area = (√3/2)/R² on (E) (../shared/MODELS.md §0.4); measured extrapolations
+  // k = 2D/√3 from Σθ² per unit area = (√3/2)/R² on (E) (docs/design.md, "Lattice identities"); measured extrapolations
   // within 3e-4 of 1, the O(ℓ²) geometric error of the rolled lattice.
   test::require_equilateral_calibration("BW98", 2e-3);
 }
@@ -66,7 +66,7 @@ TEST_CASE("BW98: cylinder calibration converges on the equilateral lattice", "[e
 TEST_CASE("BW98: regular grid rolled along x has ratio (2/sqrt 3)(n-1)/n exactly", "[energies][bending]") {
   // Analytic: only the n(n−1) interior edges parallel to the axis bend, each by θ = a/R (a = 1/n), so
   // E = (k/2)(a/R)² n(n−1) = (D/(2R²))·(2/√3)(n−1)/n: on right-triangle meshes bent about a grid axis k = D would
-  // calibrate (../shared/MODELS.md §2, confirmed), the equilateral constant is 2/√3 ≈ 1.155 too stiff there.
+  // calibrate (confirmed), the equilateral constant is 2/√3 ≈ 1.155 too stiff there.
   for (int n : {4, 8, 16}) {
     const CylinderCalibration c =
         cylinder_calibration(find_model("BW98"), calibration_sheet("regular", n), Material{}, 0.5, 0.0);

@@ -68,7 +68,7 @@ TEST_CASE("BHW94: calibration on the quad grid", "[energies][bending]") {
   // nodes lie on the circle) and the strips tile the sheet's width, while the two end nodes of each thread carry
   // no triple: E = (D/(2R²))·(n − 1)/n exactly — also on a 2 m × 1 m sheet of non-square cells, which the strip
   // widths handle. At 45° both thread families are helices of curvature cos²45°/R: the ratio tends to
-  // cos⁴ + sin⁴ = ½ (../shared/MODELS.md §1), at first order in 1/n as the boundary term.
+  // cos⁴ + sin⁴ = ½ (docs/design.md, "Lattice identities"), at first order in 1/n as the boundary term.
   for (int n : {4, 8, 16}) {
     CHECK(test::grid_calibration("BHW94", n, 0.0) == Approx((n - 1.0) / n).epsilon(1e-12));
     CHECK(test::grid_calibration("BHW94", n, 0.5 * kPi) == Approx((n - 1.0) / n).epsilon(1e-12));
@@ -125,7 +125,7 @@ TEST_CASE("BHW94 biphasic: the moment-curvature law recovered from the energy", 
   // Three nodes on a circle of radius R have κ = 1/R exactly (Menger), and U = ℓ̄ w ∫₀^κ M: so
   // M(κ) = (dU/dκ)/(ℓ̄ w), taken here by central differences in κ along circles (step 1e-4 κ). M is piecewise
   // linear, so the difference has no truncation error away from κ0 (U is piecewise quadratic); its round-off is
-  // ~ε U/(1e-4 κ ℓ̄ w) ≈ 1e-12 relative: tolerance 1e-8. The law itself (MODELS.md §BHW94): M = B0 κ up to κ0,
+  // ~ε U/(1e-4 κ ℓ̄ w) ≈ 1e-12 relative: tolerance 1e-8. The law itself (breen.hpp): M = B0 κ up to κ0,
   // then B0 κ0 + B1 (κ − κ0). No smoothing enters (δ² on the first branch), so there is no smoothing error.
   const BreenBending::Params p = biphasic(0.25);
   const Objective e = biphasic_element(0.25);

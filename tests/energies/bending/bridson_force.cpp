@@ -203,7 +203,7 @@ TEST_CASE("BMF03: registry - a force model, no energy", "[energies][bending][bmf
 TEST_CASE("BMF03: the work of rolling onto a cylinder is the GH+03 (k = 4D) energy up to O(theta^2)",
           "[energies][bending][bmf03]") {
   // Along the rolling path W = Σ 2 k w (1 − cos(θ/2)) with w = |E|²/(|N0| + |N1|) on the current mesh, and
-  // k w θ²/4 with k = 4D and the rest weight is GH+03's (D/6) energy hinge by hinge (MODELS.md §GH+03 table).
+  // k w θ²/4 with k = 4D and the rest weight is GH+03's (D/6) energy hinge by hinge (docs/models.md, BMF03).
   // The differences are O(θ²) relative: 1 − cos(θ/2) = θ²/8 (1 − θ²/48 + …), and the chords of the rolled mesh
   // shorten by (ℓ/R)²/24, which changes |E|² and the areas in w by at most ~θ²/12. So |W/E_GH+03 − 1| ≤ θ_max²/12.
   const ModelInfo& bmf = find_model("BMF03");

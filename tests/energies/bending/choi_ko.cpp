@@ -113,7 +113,7 @@ TEST_CASE("CK02: derivatives pass the Taylor tests away from the kink", "[energi
 
 TEST_CASE("CK02: the kink at d = L", "[energies][bending]") {
   // E is continuous at d = L (both branches → 0) but its slope jumps from −12 k_b/L² (buckled: E ≈ 12k_b(L−d)/L²,
-  // ../shared/MODELS.md §1, confirmed) to 0 (tension): C⁰, not C¹, and the derivative check fails there.
+  // confirmed) to 0 (tension): C⁰, not C¹, and the derivative check fails there.
   const double jump = 12.0 * kb() / (kL * kL);
   CHECK(slope(kL * (1.0 - 1e-7)) == Approx(-jump).epsilon(1e-5));  // next term O(1 − d/L)
   CHECK(slope(kL * (1.0 + 1e-7)) == Approx(ks() * 1e-7 * kL).epsilon(1e-6));  // tension: k_s (d − L) → 0
@@ -125,7 +125,7 @@ TEST_CASE("CK02: the kink at d = L", "[energies][bending]") {
 
 TEST_CASE("CK02: energy and force of the buckled arc in closed form", "[energies][bending]") {
   // E = 2 k_b s²/L with sin s/s = d/L; force f = −dE/dd = k_b κ²/(sinc s − cos s), κ = 2s/L — the force recalled
-  // from CK02 in ../shared/MODELS.md §1 follows from the energy written with the factor L (confirmed here).
+  // from CK02 follows from the energy written with the factor L (confirmed here).
   for (double ratio : {0.1, 0.5, 0.95}) {
     const double s = std::sqrt(ChoiKoBending::arc_parameter_squared(1.0 - ratio)), kappa = 2.0 * s / kL;
     CHECK(spring().value(test::spring(ratio * kL)) == Approx(2.0 * kb() * s * s / kL).epsilon(1e-13));

@@ -75,8 +75,8 @@ TEST_CASE("GH+03: one folded hinge has the closed-form energy", "[energies][bend
 }
 
 TEST_CASE("GH+03: cylinder calibration converges to the Kirchhoff energy", "[energies][bending]") {
-  // k_B = D/6 is exact on the equilateral lattice (../shared/MODELS.md §0.4); the extrapolated ratio is within
-  // 2e-3 of 1 (measured ≤ 3e-4: the O(ℓ²) geometric error), the observed order is 1 (the boundary strip).
+  // k_B = D/6 is exact on the equilateral lattice (docs/design.md, "Lattice identities"); the extrapolated ratio is
+  // within 2e-3 of 1 (measured ≤ 3e-4: the O(ℓ²) geometric error), the observed order is 1 (the boundary strip).
   test::require_equilateral_calibration("GH+03", 2e-3);
 }
 

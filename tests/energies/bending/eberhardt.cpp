@@ -89,7 +89,7 @@ TEST_CASE("EWS96: calibration on the quad grid", "[energies][bending]") {
     CHECK(test::grid_calibration("EWS96", n, 0.5 * kPi) == Approx((n * n - 1.0) / (n * n)).epsilon(1e-12));
     CHECK(test::grid_calibration("EWS96", n, 0.0, 2.0) == Approx(2.0 * (n * n - 1.0) / (n * n)).epsilon(1e-12));
   }
-  // At 45°: cos⁴ + sin⁴ = ½ (../shared/MODELS.md §1).
+  // At 45°: cos⁴ + sin⁴ = ½ (docs/design.md, "Lattice identities").
   const double r32 = test::grid_calibration("EWS96", 32, 0.25 * kPi), r64 = test::grid_calibration("EWS96", 64, 0.25 * kPi);
   CHECK(2.0 * r64 - r32 == Approx(0.5).margin(2e-3));
 }

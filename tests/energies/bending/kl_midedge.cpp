@@ -126,8 +126,8 @@ TEST_CASE("KL-midedge: rigid-motion invariance and zero energy at rest", "[energ
 TEST_CASE("KL-midedge: a quadratic height field gives the continuum density, Gaussian term included",
           "[energies][bending]") {
   // On a translation-invariant stencil c_i equals the apex height difference Δ_i exactly for a quadratic height
-  // field to first order in the slope (../shared/MODELS.md §4, §0.4), so II_αβ = a_αᵀ H a_β. Curvatures ~1/m on a
-  // 1 cm patch give slopes ~1e-2: the neglected terms are O(slope²) = 1e-4 relative — the tolerance 1e-3.
+  // field to first order in the slope (docs/design.md, "Lattice identities"), so II_αβ = a_αᵀ H a_β. Curvatures ~1/m on
+  // a 1 cm patch give slopes ~1e-2: the neglected terms are O(slope²) = 1e-4 relative — the tolerance 1e-3.
   for (double nu : {0.0, 0.3, 0.45}) {
     Eigen::Matrix2d h;
     h << 1.3, 0.4, 0.4, -0.7;  // saddle-like: K = κ1κ2 < 0, so the Gaussian term matters
@@ -208,7 +208,7 @@ double sphere_ratio(const TriangleMesh& flat, double sphere_radius, double radiu
 
 TEST_CASE("KL-midedge: cylinder calibration converges to the Kirchhoff energy on translation-invariant lattices",
           "[energies][bending]") {
-  // No calibration constant (../shared/MODELS.md §4): on a translation-invariant lattice c_i is the apex height
+  // No calibration constant (docs/models.md, KL-midedge): on a translation-invariant lattice c_i is the apex height
   // difference of the quadratic approximation, so the interior density is D/(2R²) up to O(ℓ²/R²); the boundary
   // strip (free directors) costs a share ∝ 1/n, removed by the order-1 extrapolation 2r(64) − r(32). Measured
   // within 4e-4 of 1 in every direction on the regular and equilateral lattices; tolerance 2e-3 as for GH+03.

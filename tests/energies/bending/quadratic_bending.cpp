@@ -78,10 +78,10 @@ TEST_CASE("BWH+06: QuadraticTerm equals the generic Term to round-off", "[energi
 }
 
 TEST_CASE("BWH+06: affine images of the flat rest hinge cost nothing", "[energies][bending]") {
-  // K̄ annihilates x ↦ A x + t for any 3×3 A (../shared/MODELS.md §3): this checks the signs of the four cotangent
-  // weights (the angles at x1 measured from −e). What is left is round-off: v = Σ K̄i yi cancels to
-  // ~ε·|t|/(|A|ℓ) ≈ 1e-13 relative (|t| ≤ √3 m, ℓ = 1 cm), so E/(k·w·|A|²ℓ²) ≲ 1e-26; we require 1e-22. A wrong
-  // sign leaves E/scale = O(1).
+  // K̄ annihilates x ↦ A x + t for any 3×3 A (the four weights sum to zero, and so do their moments): this checks the
+  // signs of the four cotangent weights (the angles at x1 measured from −e). What is left is round-off: v = Σ K̄i yi
+  // cancels to ~ε·|t|/(|A|ℓ) ≈ 1e-13 relative (|t| ≤ √3 m, ℓ = 1 cm), so E/(k·w·|A|²ℓ²) ≲ 1e-26; we require 1e-22. A
+  // wrong sign leaves E/scale = O(1).
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Eigen::VectorXd rest = test::perturbed(test::hinge(0.0), 2e-3, rng);
@@ -98,7 +98,7 @@ TEST_CASE("BWH+06: affine images of the flat rest hinge cost nothing", "[energie
 }
 
 TEST_CASE("BWH+06: an isometric fold has E = (k/2) w (2 l sin(theta/2))^2", "[energies][bending]") {
-  // |Σ K̄i xi| = 2|ē| sin(|θ|/2) for an isometric fold (../shared/MODELS.md §3, confirmed here), w = 3/(Ā0 + Ā1).
+  // |Σ K̄i xi| = 2|ē| sin(|θ|/2) for an isometric fold (confirmed here), w = 3/(Ā0 + Ā1).
   const double l = 0.01, k = params().k, w = 3.0 / (0.45 * l * l + 0.55 * l * l);
   CHECK(k == Approx(Material{}.bending_stiffness() / 3.0).epsilon(1e-15));
   const Objective objective = element(test::hinge(0.0));

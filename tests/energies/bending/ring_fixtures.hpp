@@ -166,7 +166,7 @@ namespace bendlab::test {
 
 /// Asserts that the cylinder ratio of model `id` on jittered sheets (a different random mesh at each n) stays
 /// within `margin` of 1 at n = 32 and 64 in the three bending directions: the bounded, non-vanishing bias of the
-/// cotangent operators on irregular meshes (MODELS.md §3: 2–7 %).
+/// cotangent operators on irregular meshes (docs/models.md, MDSB03: 1–6 % measured on jittered sheets).
 inline void require_bounded_jittered_bias(const std::string& id, double margin) {
   for (double direction : {0.0, 0.25 * std::numbers::pi, 0.5 * std::numbers::pi})
     for (int n : {32, 64}) {

@@ -52,12 +52,12 @@ TEST_CASE("Tau95: a regular hexagon on a sphere has the closed-form umbrella and
 }
 
 TEST_CASE("Tau95: cylinder calibration, exact on the equilateral lattice only", "[energies][bending]") {
-  // Equilateral lattice: U = (ℓ²/4)S n̂ (MODELS.md §3), so k = 8√3D/ℓ² makes the interior exact; the boundary
+  // Equilateral lattice: U = (ℓ²/4)S n̂ (umbrella.hpp), so k = 8√3D/ℓ² makes the interior exact; the boundary
   // fans are off by O(1) (their U has an in-plane part ~ℓ/2 that the tilted fan normal picks up), so the ratio
   // converges at first order to 1 (measured extrapolations 0.9996–1.0009; 3e-3 for the O(ℓ²) terms).
   for (double direction : {0.0, 0.25 * kPi, 0.5 * kPi})
     test::require_first_order_limit("Tau95", "equilateral", direction, 1.0, 3e-3);
-  // Regular right-triangle grid of cell a: U = (a²/3)(S + H_xy)n̂ (MODELS.md §3), so bent along an axis the density
+  // Regular right-triangle grid of cell a: U = (a²/3)(S + H_xy)n̂ (umbrella.hpp), so bent along an axis the density
   // is (k/2)(a²/3)²S²/a² against the needed (D/2)S², with the equilateral k = 8√3D/ℓ̄² and ℓ̄ → a(2 + √2)/3 (two
   // axis edges and one diagonal per cell): limit 8√3/(2 + √2)² = 1.1887. Along the cells' diagonals H_xy = S/2
   // multiplies it by (3/2)²: 2.6746. Along the axes the O(1/n) drift of ℓ̄ (boundary edges) nearly cancels the

@@ -82,7 +82,7 @@ TEST_CASE("VCMT95: the cap bounds the energy as the hinge folds flat", "[energie
 }
 
 TEST_CASE("VCMT95: cylinder calibration converges on the equilateral lattice", "[energies][bending]") {
-  // kv = 12c²D reproduces the lattice weight D/√3 (../shared/MODELS.md §2, re-derived in volino.hpp); the cap
+  // kv = 12c²D reproduces the lattice weight D/√3 (derived in volino.hpp); the cap
   // changes the energy by (2/3)(κ/κ_max)² ≈ 7e-7 at R = 0.5 m. Measured extrapolations within 3e-4 of 1.
   test::require_equilateral_calibration("VCMT95", 2e-3);
 }

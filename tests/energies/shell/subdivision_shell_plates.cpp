@@ -20,7 +20,7 @@ using namespace bendlab;
 namespace {
 
 // Bending-only energy of the unit square (n × n cells, regular) rolled onto R = 0.5 m along direction ψ, over
-// the Kirchhoff energy (D/2)(1/R²)·1 m² (../shared/MODELS.md §0.1).
+// the Kirchhoff energy (D/2)(1/R²)·1 m² (docs/design.md, "Calibration and conventions").
 double cylinder_ratio(int n, double direction) {
   const TriangleMesh flat = make_rectangle(1.0, 1.0, n, n);
   const MeshTopology t = build_topology(flat.F, flat.num_vertices());
