@@ -4,6 +4,7 @@ function(bendlab_cli_test name exit message)
   add_test(NAME cli_${name}
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:bendlab>;${ARGN}" -DEXIT=${exit} "-DMESSAGE=${message}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
+  set_tests_properties(cli_${name} PROPERTIES LABELS fast)
 endfunction()
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)

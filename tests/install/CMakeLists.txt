@@ -4,4 +4,4 @@ add_test(NAME install_and_build_downstream_custom_energy
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
 set_tests_properties(install_and_build_downstream_custom_energy PROPERTIES TIMEOUT 900
-                     ENVIRONMENT "OMP_WAIT_POLICY=passive")
+                     ENVIRONMENT "OMP_WAIT_POLICY=passive" LABELS slow)

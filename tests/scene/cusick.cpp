@@ -59,7 +59,7 @@ nlohmann::json run(const Scene& s, const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("Every example scene parses, and runs at a small size", "[scene][examples]") {
+TEST_CASE("Every example scene parses, and runs at a small size", "[scene][examples][slow]") {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
     if (entry.path().extension() != ".json") continue;
@@ -77,7 +77,7 @@ TEST_CASE("Every example scene parses, and runs at a small size", "[scene][examp
   CHECK(count >= 3);
 }
 
-TEST_CASE("Cusick drape: the drape coefficient falls as the bending rigidity falls", "[scene][cusick]") {
+TEST_CASE("Cusick drape: the drape coefficient falls as the bending rigidity falls", "[scene][cusick][slow]") {
   // Four rigidities around the measured knits of Wang et al. 2011 (3.6e-6 to 3.1e-5 N m as B = ke/4, docs/scenes.md).
   // DC is a function of the bending length c = (B/(ρ_A g))^(1/3) against the 6 cm overhang; the four values
   // below span c = 1.1 … 3.0 cm. A stiffer fabric supports more of its overhang: DC must rise with B.
@@ -94,7 +94,7 @@ TEST_CASE("Cusick drape: the drape coefficient falls as the bending rigidity fal
   }
 }
 
-TEST_CASE("Cusick drape: every back end settles into the same drape from near it", "[scene][cusick]") {
+TEST_CASE("Cusick drape: every back end settles into the same drape from near it", "[scene][cusick][slow]") {
   // From the flat start the back ends follow different paths and can end in different stable drapes (measured on
   // the earlier scene, GH+03 from a random start:
   // Newton DC 0.55 with 7 nodes, NLopt L-BFGS DC 0.78 with 2 nodes and 40 % more energy, both with a positive
@@ -123,7 +123,7 @@ TEST_CASE("Cusick drape: every back end settles into the same drape from near it
   }
 }
 
-TEST_CASE("Cusick drape: on the polar lattice one drape converges under refinement", "[scene][cusick]") {
+TEST_CASE("Cusick drape: on the polar lattice one drape converges under refinement", "[scene][cusick][slow]") {
   // docs/scenes.md, "Drape convergence": on the lattice KL-midedge is consistent, and one drape carried to meshes
   // of 16 … 64 cells converges (observed orders 1.5–2.7) to DC = 0.5116 ± 0.0030, from below. At CI size: the
   // scene's protocol (cos(8φ) start, 20 load steps) at 8 cells, its drape carried to 12 and 16 cells

@@ -84,7 +84,7 @@ TEST_CASE("Elastica reference: the small-shortening limit is the linear mode", "
 }
 
 TEST_CASE("Compressive buckling: a strip shortened by 5-20 % between clamps takes the elastica shape",
-          "[solvers][buckling]") {
+          "[solvers][buckling][slow]") {
   for (const ModelInfo& model : model_registry()) {
     if (model.kind != ModelKind::Bending) continue;
     // CK02's C⁰ kink at the rest length (docs/models.md, CK02) sits on every unbent flexion spring across the

@@ -29,7 +29,7 @@ struct Drape {
 };
 }  // namespace
 
-TEST_CASE("solve_static: Newton, NLopt and Ceres back ends reach the same drape", "[solvers]") {
+TEST_CASE("solve_static: Newton, NLopt and Ceres back ends reach the same drape", "[solvers][slow]") {
   Drape drape;
   const ObjectiveFunction f(*drape.p.total);
   SolverOptions o;

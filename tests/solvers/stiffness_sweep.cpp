@@ -9,7 +9,7 @@
 using namespace bendlab;
 
 TEST_CASE("Stiffness ratios 1e2 to 1e8: Newton converges on the sagging sheet for every bending model",
-          "[solvers][robustness]") {
+          "[solvers][robustness][slow]") {
   for (const ModelInfo& model : model_registry()) {
     if (model.kind != ModelKind::Bending) continue;
     // CK02's C⁰ kink at the rest length (docs/models.md) sits on the unbent flexion springs across the sheet:

@@ -105,7 +105,7 @@ TEST_CASE("Symplectic Euler blows up above its stability limit - backward Euler 
   CHECK(run(IntegratorScheme::BackwardEuler, 1.5 * h_limit, 200) < bound);
 }
 
-TEST_CASE("Stiff cloth at film rate: backward Euler and BDF2 stay stable at dt = 1/24 s", "[solvers]") {
+TEST_CASE("Stiff cloth at film rate: backward Euler and BDF2 stay stable at dt = 1/24 s", "[solvers][slow]") {
   // 100x the default membrane and bending stiffness (E h = 1e5 N/m, D = 2.3e-3 N m): the explicit limit
   // 2/omega_max is far below the film-rate step, so only an unconditionally stable implicit scheme can take it.
   Material stiff;

@@ -49,7 +49,7 @@ TEST_CASE("measure_wavelength recovers a sampled sinusoid to the secant-root err
 }
 
 TEST_CASE("Stretched-sheet wrinkling: a clamped sheet stretched by 10 % wrinkles at the Cerda-Mahadevan scale",
-          "[solvers][wrinkling]") {
+          "[solvers][wrinkling][slow]") {
   // The documented geometry (L/W = 2.5, W/t = 1000, ν = 0.45), KL-midedge, on the table's cross-section
   // resolution (48 cells across) but half the cells along the length, where the wrinkles vary slowly.
   WrinklingOptions options;

@@ -10,4 +10,4 @@ target_link_libraries(test_study PRIVATE bendlab_study)
 add_test(NAME study_quick
          COMMAND bendlab study --quick --out ${CMAKE_CURRENT_BINARY_DIR}/study_quick
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(study_quick PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive" TIMEOUT 600)
+set_tests_properties(study_quick PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive" TIMEOUT 600 LABELS slow)

@@ -113,7 +113,7 @@ TEST_CASE("COS00 cylinder: bending energy converges to (D/2)(1/R^2) Area", "[ene
   }
 }
 
-TEST_CASE("COS00 clamped square plate: centre deflection converges to 0.001265319 q a^4/D", "[energies][shell]") {
+TEST_CASE("COS00 clamped square plate: centre deflection converges to 0.001265319 q a^4/D", "[energies][shell][slow]") {
   // Reference: Taylor & Govindjee, Commun. Numer. Meth. Engng 20 (2004), α = 0.001265319 (Timoshenko &
   // Woinowsky-Krieger: 0.00126). The clamp fixes the boundary row and the next one, an O(h) perturbation of the
   // clamped edge, so the error is first order: the observed order from n = 16, 32, 64 must lie in [0.8, 1.5]
@@ -136,7 +136,8 @@ TEST_CASE("COS00 clamped square plate: centre deflection converges to 0.00126531
   CHECK(std::abs(extrapolated - reference) <= 0.2 * std::abs(a64 - reference));
 }
 
-TEST_CASE("COS00 simply supported square plate: centre deflection approaches 0.00406 q a^4/D", "[energies][shell]") {
+TEST_CASE("COS00 simply supported square plate: centre deflection approaches 0.00406 q a^4/D",
+          "[energies][shell][slow]") {
   // Reference: Timoshenko & Woinowsky-Krieger, Theory of Plates and Shells, Navier series α = 0.0040624 (ν = 0.3).
   // Measured α = 0.004105, 0.004034, 0.0040353, 0.0040454, 0.0040530 at n = 8 … 128: two error terms of opposite
   // sign cross near n = 16, so no asymptotic order can be read off these meshes (the last ratio of errors is 1.8,
