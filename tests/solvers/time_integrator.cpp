@@ -105,7 +105,7 @@ TEST_CASE("Symplectic Euler blows up above its stability limit - backward Euler 
   CHECK(run(IntegratorScheme::BackwardEuler, 1.5 * h_limit, 200) < bound);
 }
 
-TEST_CASE("Stiff cloth at film rate: backward Euler and BDF2 stay stable at dt = 1/24 s", "[solvers]") {
+TEST_CASE("Stiff cloth at film rate: backward Euler and BDF2 stay stable at dt = 1/24 s", "[solvers][slow]") {
   // 100x the default membrane and bending stiffness (E h = 1e5 N/m, D = 2.3e-3 N m): the explicit limit
   // 2/omega_max is far below the film-rate step, so only an unconditionally stable implicit scheme can take it.
   Material stiff;
@@ -198,7 +198,7 @@ struct ClampedStrip {
 }  // namespace
 
 TEST_CASE("Force models: backward Euler and BDF2 run BMF03 and follow GH+03 at small angles", "[solvers][bmf03]") {
-  // BMF03 with k = 4D and GH+03 with k_B = D/6 have the same small-angle response (MODELS.md §GH+03 table); at
+  // BMF03 with k = 4D and GH+03 with k_B = D/6 have the same small-angle response (docs/models.md, BMF03); at
   // hinge angles ≲ 0.03 rad the forces differ by (sin(θ/2)/(θ/2) − 1) ≈ θ²/24 ≈ 4e-5 relative, plus the weight
   // change from membrane strain (≲ 1e-4 here), so the trajectories must agree to 1e-3 relative.
   for (IntegratorScheme scheme : {IntegratorScheme::BackwardEuler, IntegratorScheme::BDF2}) {
