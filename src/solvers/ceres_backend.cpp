@@ -63,6 +63,7 @@ SolverSummary ceres_solve(const EnergyFunction& energy, const DofMap& dofs, Eige
     return s;
   };
   if (!evaluator.start(xf.data())) return finish();
+  evaluator.rethrow_pending();  // a stop requested at the initial record: x is still the start
   const double target = evaluator.gradient_target();
 
   detail::CeresCallback callback(evaluator, target, false);
@@ -95,6 +96,7 @@ SolverSummary ceres_solve(const EnergyFunction& energy, const DofMap& dofs, Eige
     s.message = "Ceres: " + cs.message + (evaluator.error().empty() ? "" : "; a trial state had NaN: " + evaluator.error());
   }
   x = evaluator.best_x();
+  evaluator.rethrow_pending();  // the callback's exception (an interrupt), now that x holds the best state
   s.iterations = cs.iterations.empty() ? 0 : static_cast<int>(cs.iterations.size()) - 1;
   s.final_energy = evaluator.best_energy();
   s.final_gradient_norm = evaluator.best_gradient_norm();

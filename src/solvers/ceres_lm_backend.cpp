@@ -115,6 +115,7 @@ SolverSummary ceres_lm_solve(const EnergyFunction& energy, const DofMap& dofs, E
   };
   const Eigen::VectorXd xf0 = dofs.restrict(x);
   if (!evaluator.start(xf0.data())) return finish();
+  evaluator.rethrow_pending();  // a stop requested at the initial record: x is still the start
   const double target = evaluator.gradient_target();
   if (s.initial_gradient_norm <= target) {
     s.status = SolverStatus::Converged;
@@ -197,6 +198,7 @@ SolverSummary ceres_lm_solve(const EnergyFunction& energy, const DofMap& dofs, E
     s.message = "Ceres failed: " + cs.message + steps;
   }
   x = y;
+  evaluator.rethrow_pending();  // the callback's exception (an interrupt), now that x holds the last state
   // The final energy and gradient norm as every back end reports them: from the energy itself.
   Eigen::VectorXd g;
   s.final_energy = energy.gradient(x, g);

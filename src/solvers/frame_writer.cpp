@@ -12,7 +12,9 @@ namespace bendlab {
 FrameWriter::FrameWriter(std::string directory, Faces faces, bool obj, bool vtk)
     : directory_(std::move(directory)), faces_(std::move(faces)), obj_(obj), vtk_(vtk) {
   if (!obj_ && !vtk_) throw ParameterError("FrameWriter: choose at least one of obj and vtk");
-  std::filesystem::create_directories(directory_);
+  std::error_code ec;
+  std::filesystem::create_directories(directory_, ec);
+  if (ec) throw FileError(detail::concat("'", directory_, "': cannot create the frames directory: ", ec.message()));
 }
 
 std::string FrameWriter::write(int index, const Eigen::VectorXd& x, const Eigen::VectorXd& v) const {

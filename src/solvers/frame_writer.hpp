@@ -13,7 +13,8 @@ namespace bendlab {
 
 class FrameWriter {
  public:
-  /// Frames go to `directory` (created if missing). `faces` #F by 3. At least one of obj/vtk.
+  /// Frames go to `directory` (created if missing; FileError naming it and the cause when it cannot be). `faces`
+  /// #F by 3. At least one of obj/vtk. Every file write is checked (FileError).
   FrameWriter(std::string directory, Faces faces, bool obj = true, bool vtk = false);
   /// Writes frame number `index` with positions x (3·#V DOF vector, m) and, in the VTK file, the per-vertex
   /// velocity v (m/s) when it is not empty. Returns the path of the (last) file written.

@@ -55,9 +55,14 @@ SolverSummary newton_solve(const EnergyFunction& energy, const DofMap& dofs, Eig
     s.seconds = seconds_since(t0);
     return s;
   }
-  if (!std::isfinite(e)) {
+  // A finite energy is not enough: |g| = inf makes the gradient target inf, which every |g| passes ("converged"
+  // at iteration 0 on the rest shape under a 1e300 N load).
+  if (!std::isfinite(e) || !std::isfinite(gf.norm())) {
     s.status = SolverStatus::NumericalError;
-    s.message = detail::concat("the initial state is infeasible (energy ", e, ")");
+    s.message = std::isfinite(e) ? detail::concat("at the initial state the gradient norm is ", gf.norm(), "; ",
+                                                  non_finite_causes())
+                                 : detail::concat("the initial state is infeasible (energy ", e,
+                                                  ": a point inside an obstacle, or ", non_finite_causes(), ")");
     s.usable = false;
     s.seconds = seconds_since(t0);
     return s;
@@ -222,6 +227,14 @@ SolverSummary newton_solve(const EnergyFunction& energy, const DofMap& dofs, Eig
       s.status = SolverStatus::NumericalError;
       s.message = detail::concat("at iteration ", s.iterations, ": ", error.what(),
                                  "; returned the previous iterate");
+      --s.iterations;
+      break;
+    }
+    if (!std::isfinite(e) || !std::isfinite(gf.norm())) {  // never let a convergence test see inf or NaN
+      s.status = SolverStatus::NumericalError;
+      s.message = detail::concat("at iteration ", s.iterations, " the energy is ", e, " and |g| = ", gf.norm(),
+                                 "; returned the previous iterate; ", non_finite_causes());
+      x = x_previous;
       --s.iterations;
       break;
     }

@@ -30,7 +30,9 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
     c.last_best = c.evaluator->best_energy();
     c.last_best_x = xf;
     c.evaluator->record(c.improvements++, e, c.evaluator->best_gradient_norm(), 1.0, step);
-    if (c.evaluator->best_gradient_norm() <= c.gradient_target) {
+    if (c.evaluator->stop_requested()) {  // the callback threw (an interrupt): rethrown after optimize
+      c.opt->force_stop();
+    } else if (c.evaluator->best_gradient_norm() <= c.gradient_target) {
       c.gradient_converged = true;
       c.opt->force_stop();
     }
@@ -66,6 +68,7 @@ SolverSummary nlopt_solve(const EnergyFunction& energy, const DofMap& dofs, Eige
     return s;
   };
   if (!evaluator.start(xf.data())) return finish();
+  evaluator.rethrow_pending();  // a stop requested at the initial record: x is still the start
   const double e0 = s.initial_energy;
   const double target = evaluator.gradient_target();
 
@@ -115,6 +118,7 @@ SolverSummary nlopt_solve(const EnergyFunction& energy, const DofMap& dofs, Eige
     }
   }
   x = evaluator.best_x();
+  evaluator.rethrow_pending();  // an interrupt is an interrupt, not the NLopt failure that force_stop reports
   s.iterations = context.improvements - 1;
   s.final_energy = evaluator.best_energy();
   s.final_gradient_norm = evaluator.best_gradient_norm();

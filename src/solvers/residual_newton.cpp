@@ -50,9 +50,17 @@ SolverSummary residual_newton_solve(const EnergyFunction& energy, const DofMap& 
     s.message = error.what();
     return s;
   }
-  s.usable = true;
   Eigen::VectorXd r_free = dofs.restrict(r);
   s.initial_gradient_norm = r_free.norm();
+  // As in Newton: an infinite residual would make the target infinite and "converge" at once.
+  if (!std::isfinite(s.initial_energy) || !std::isfinite(s.initial_gradient_norm)) {
+    s.status = SolverStatus::NumericalError;
+    s.message = detail::concat("at the initial state the energy is ", s.initial_energy, " and |r| = ",
+                               s.initial_gradient_norm, " N (a point inside an obstacle, or ", non_finite_causes(),
+                               ")");
+    return s;
+  }
+  s.usable = true;
   const double target = std::max(o.gradient_tolerance * s.initial_gradient_norm, o.absolute_gradient_tolerance);
   double merit = 0.5 * r_free.squaredNorm();
   s.final_energy = s.initial_energy;
@@ -88,9 +96,13 @@ SolverSummary residual_newton_solve(const EnergyFunction& energy, const DofMap& 
     }
     bool accepted = false;
     Eigen::VectorXd trial = x, r_trial;
-    for (double alpha = 1.0; alpha >= std::ldexp(1.0, -30); alpha *= 0.5) {
-      trial = x;
-      dofs.scatter(dofs.restrict(x) + alpha * p, trial);
+    // The same step bound as Newton's line search (EnergyFunction::max_step: no trial through an obstacle) and
+    // the same refusal of non-finite trial energies: the merit function ½‖r‖² alone is blind to both — a sheet
+    // with a force model fell straight through a plane, the barrier's +inf energy behind it being accepted.
+    const Eigen::VectorXd full_step = dofs.extend(p);
+    const double alpha_max = energy.max_step(x, full_step);
+    for (double alpha = std::min(1.0, alpha_max); alpha > 0.0 && alpha >= std::ldexp(1.0, -30); alpha *= 0.5) {
+      trial = x + alpha * full_step;
       double e;
       try {
         e = residual(energy, trial, r_trial, nullptr);
@@ -98,6 +110,7 @@ SolverSummary residual_newton_solve(const EnergyFunction& energy, const DofMap& 
       } catch (const NumericalError&) {
         continue;  // a trial point outside the model's domain: step back
       }
+      if (!std::isfinite(e)) continue;  // infeasible (behind an obstacle): step back
       const Eigen::VectorXd rt = dofs.restrict(r_trial);
       const double m = 0.5 * rt.squaredNorm();
       if (std::isfinite(m) && m <= (1.0 - 2e-4 * alpha) * merit) {

@@ -7,6 +7,8 @@
 /// Each step solves the non-symmetric system (∇²E − ∂f/∂x)_ff p = −r_f with Eigen's SparseLU (COLAMD ordering);
 /// the step length comes from backtracking on the merit function m(x) = ½‖r_f(x)‖² (halving α from 1 until
 /// m(x + αp) ≤ (1 − 2·10⁻⁴ α) m(x); the Newton direction has m' = −2m, so this is Armijo's condition on m).
+/// As in Newton's line search, α starts at min(1, EnergyFunction::max_step) — no trial through an obstacle — and
+/// a trial whose energy is not finite is refused.
 
 #include <Eigen/Core>
 

@@ -16,6 +16,12 @@ std::string to_string(SolverStatus status) {
   return "?";
 }
 
+std::string non_finite_causes() {
+  return "likely causes: the material (E*h^3 or D = E h^3/(12(1 - nu^2)) overflowing or underflowing), loads too "
+         "large (point loads, pressure, gravity x areal density), the start state (initial_state), the time step "
+         "(dynamics: above the stability limit), or the mesh (a degenerate triangle)";
+}
+
 std::string IterationRecord::header() {
   return "iter        energy [J]    |g| [J/m]    step   |dx| [m]  ls  lin [s]  lin-it  psd";
 }

@@ -16,8 +16,13 @@ enum class SolverStatus {
   LinearSolverFailed,  ///< the Newton system could not be solved (even with the largest diagonal shift)
 };
 
-/// "converged", "iteration-limit", "line-search-failed", "numerical-error", "linear-solver-failed".
+/// "converged", "iteration-limit", "line-search-failed", "numerical-error", "linear-solver-failed" — the one
+/// spelling of each status, used in logs and result.json.
 std::string to_string(SolverStatus status);
+
+/// The likely causes of a non-finite (inf or NaN) energy or gradient, appended to the messages that report one:
+/// a convergence test on such a value would pass (|g| = inf <= inf), so every back end refuses it instead.
+std::string non_finite_causes();
 
 /// One line of a solver's log.
 struct IterationRecord {
@@ -41,8 +46,10 @@ struct SolverSummary {
   std::string message;              ///< why it stopped, in words
   std::string backend;              ///< "newton", "nlopt-lbfgs", …
   /// The returned x is a finite state that the solver evaluated and that is no worse than the start — true for
-  /// every status except NumericalError at the initial state (then x is the input, untouched). A usable state
-  /// that did not converge is still the best the solver found: keep it to restart from.
+  /// every status except NumericalError at the initial state (then x is the input, untouched) and, for
+  /// solve_static, a solve that stopped without converging before its first accepted iteration (x is then the
+  /// start, which proves nothing). A usable state that did not converge is still the best the solver found:
+  /// keep it to restart from.
   bool usable = false;
   int iterations = 0;
   int function_evaluations = 0;     ///< energy-only and energy+gradient evaluations

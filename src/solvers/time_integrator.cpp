@@ -200,11 +200,22 @@ SolverSummary TimeIntegrator::explicit_step() {
   s.backend = "symplectic-euler";
   Eigen::VectorXd g;
   double e;
+  // The explicit scheme's usual way to fail is a time step above its stability limit: the state grows until an
+  // element's energy is NaN, which the energy core reports as bad positions. Say the likelier cause too.
+  const std::string limit_hint = detail::concat(
+      " (step ", steps_ + 1, ", t = ", time_, " s; symplectic Euler is stable only for dt below about 2/omega_max: "
+      "dt = ", h, " s may be above the stability limit: use a smaller dt or an implicit scheme)");
   try {
     e = energy_.gradient(x_, g);
   } catch (const NumericalError& error) {
     s.status = SolverStatus::NumericalError;
-    s.message = error.what();
+    s.message = error.what() + limit_hint;
+    return s;
+  }
+  if (!std::isfinite(e) || !std::isfinite(dofs_.restrict(g).norm())) {
+    s.status = SolverStatus::NumericalError;
+    s.message = detail::concat("the energy is ", e, " and |g| = ", dofs_.restrict(g).norm(), limit_hint, "; ",
+                               non_finite_causes());
     return s;
   }
   Eigen::VectorXd force = -g - options_.rayleigh_mass * mass_.cwiseProduct(v_);
@@ -229,7 +240,7 @@ SolverSummary TimeIntegrator::explicit_step() {
   s.final_gradient_norm = s.initial_gradient_norm = dofs_.restrict(g).norm();
   if (!x_new.allFinite() || !v_new.allFinite()) {
     s.status = SolverStatus::NumericalError;
-    s.message = "explicit step produced a non-finite state (time step above the stability limit?)";
+    s.message = "explicit step produced a non-finite state" + limit_hint;
     return s;
   }
   s.status = SolverStatus::Converged;

@@ -22,6 +22,7 @@ class CeresCallback final : public ceres::IterationCallback {
       else
         evaluator_.record(it.iteration, it.cost, it.gradient_norm, it.step_size, it.step_norm);
     }
+    if (evaluator_.stop_requested()) return ceres::SOLVER_ABORT;  // the solver's caller rethrows it
     if (it.gradient_norm <= target_) {
       converged = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <ostream>
 #include <string>
@@ -75,10 +76,16 @@ class FreeDofEvaluator {
   bool start(const double* x_free) {
     Eigen::VectorXd g0(dofs_.num_free());
     const double e0 = evaluate(x_free, g0.data());
-    if (!has_best_) {
+    if (!has_best_ || !std::isfinite(g0.norm())) {
+      // A finite energy with |g0| = inf (entries near 1e300) would make the gradient target inf, which every
+      // state passes: refuse it like a NaN.
+      has_best_ = false;
       summary_.status = SolverStatus::NumericalError;
-      summary_.message = error_.empty() ? detail::concat("the initial state is infeasible (energy ", e0, ")")
-                                        : "at the initial state: " + error_;
+      summary_.message = !error_.empty() ? "at the initial state: " + error_
+                         : std::isfinite(e0)
+                             ? detail::concat("at the initial state the gradient norm is ", g0.norm(), "; ",
+                                              non_finite_causes())
+                             : detail::concat("the initial state is infeasible (energy ", e0, "); ", non_finite_causes());
       return false;
     }
     summary_.usable = true;
@@ -112,7 +119,24 @@ class FreeDofEvaluator {
     r.psd_fix = "-";
     summary_.records.push_back(r);
     if (options_.log) *options_.log << r.line() << "\n" << std::flush;
-    if (options_.callback) options_.callback(r);
+    // The callback may throw (a stop request: scene_runner's Interrupted). An exception must not cross NLopt's
+    // or Ceres' C code, which would swallow it (NLopt reports a generic failure, so an interrupted solve looked
+    // like a failed line search): it is kept here, the back end stops its library (stop_requested()) and
+    // rethrows it once x holds the best state (rethrow_pending()).
+    if (options_.callback && !pending_) {
+      try {
+        options_.callback(r);
+      } catch (...) {
+        pending_ = std::current_exception();
+      }
+    }
+  }
+
+  /// True once the callback has thrown: the back end must stop its library and call rethrow_pending().
+  bool stop_requested() const { return static_cast<bool>(pending_); }
+  /// Rethrows the callback's exception, if any.
+  void rethrow_pending() const {
+    if (pending_) std::rethrow_exception(pending_);
   }
 
  private:
@@ -126,6 +150,7 @@ class FreeDofEvaluator {
   double best_gradient_norm_ = 0.0;
   Eigen::VectorXd best_x_;
   std::string error_;
+  std::exception_ptr pending_;
 };
 
 }  // namespace bendlab::detail
