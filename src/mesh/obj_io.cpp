@@ -231,6 +231,12 @@ TriangleMesh read_obj_from_string(const std::string& file_text, const std::strin
 TriangleMesh read_obj(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw FileError(concat(path, ": is a directory, not an OBJ file"));
+  // A device (/dev/zero: read until memory runs out) or a FIFO (blocks) is not a mesh file.
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw FileError(concat(path, ": is not a regular file (a device, FIFO or socket), not an OBJ file"));
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxObjBytes)
+    throw FileError(concat(path, ": ", size, " bytes, more than the ", kMaxObjBytes, " an OBJ file may have"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(concat(path, ": cannot open for reading: ", std::strerror(errno)));
   std::ostringstream buffer;

@@ -2,6 +2,7 @@
 /// \file
 /// Wavefront OBJ input and output of triangle meshes (positions and faces only).
 
+#include <cstdint>
 #include <string>
 
 #include <bendlab/mesh/triangle_mesh.hpp>
@@ -28,7 +29,7 @@ namespace bendlab {
 ///
 /// Errors:
 ///  - FileError (message starts with the path, and gives the line where there is one): the file cannot be
-///    opened or read; a `v` line with fewer than 3 numbers or a token that is not a number; a face with fewer
+///    opened or read, is not a regular file (a directory, device or FIFO), or is larger than kMaxObjBytes; a `v` line with fewer than 3 numbers or a token that is not a number; a face with fewer
 ///    than 3 or more than 3 vertices; a vertex index that is 0, not an integer, or out of range; a `#` comment
 ///    after a `v` or `f` statement on the same line; a file with no faces; any error tinyobjloader reports
 ///    (passed on, with its "line N").
@@ -39,6 +40,10 @@ namespace bendlab {
 /// \param path  the OBJ file
 /// \return V (#V by 3, metres, every `v` line in order), F (#F by 3, 0-based, every `f` line in order)
 TriangleMesh read_obj(const std::string& path);
+
+/// The largest OBJ file read_obj reads, bytes: 1 GiB holds ≈ 8·10⁶ vertices with their faces at 17 digits, 4×
+/// the 2·10⁶ a scene may generate. A guard against a wrong path read into memory, not a format limit.
+inline constexpr std::uintmax_t kMaxObjBytes = std::uintmax_t{1} << 30;
 
 /// `read_obj` on OBJ text held in memory; `name_for_errors` stands in for the path in messages.
 TriangleMesh read_obj_from_string(const std::string& text, const std::string& name_for_errors);
