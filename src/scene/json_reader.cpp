@@ -10,6 +10,34 @@ namespace bendlab {
 namespace {
 std::string type_name(const nlohmann::json& v) { return v.type_name(); }
 
+// Appends `v` to `out` until `out` holds `budget` characters; containers deeper than `depth` become "…".
+void append_excerpt(const nlohmann::json& v, int depth, std::size_t budget, std::string& out) {
+  if (out.size() >= budget) return;
+  if (v.is_array() || v.is_object()) {
+    const bool array = v.is_array();
+    out += array ? '[' : '{';
+    if (depth <= 0) {
+      out += v.empty() ? "" : "…";
+    } else {
+      bool first = true;
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        if (out.size() >= budget) {
+          out += ", …";
+          break;
+        }
+        if (!first) out += ", ";
+        first = false;
+        if (!array) out += nlohmann::json(it.key()).dump() + ": ";
+        append_excerpt(*it, depth - 1, budget, out);
+      }
+    }
+    out += array ? ']' : '}';
+    return;
+  }
+  const std::string text = v.dump();  // a scalar: its text is as long as the input's
+  out += text.size() > budget ? text.substr(0, budget) + "…" : text;
+}
+
 std::string range_text(double min, double max, bool open_min, bool open_max) {
   std::string text = open_min ? "(" : "[";
   text += min <= -1e300 ? "-inf" : detail::concat(min);
@@ -19,6 +47,13 @@ std::string range_text(double min, double max, bool open_min, bool open_max) {
   return text;
 }
 }  // namespace
+
+std::string json_excerpt(const nlohmann::json& value, std::size_t max_chars) {
+  std::string out;
+  append_excerpt(value, 3, max_chars, out);
+  if (out.size() > max_chars + 8) out = out.substr(0, max_chars) + "…";
+  return out;
+}
 
 JsonObject::JsonObject(const nlohmann::json& value, std::string path) : value_(value), path_(std::move(path)) {
   if (!value_.is_object())
@@ -51,12 +86,12 @@ std::optional<double> JsonObject::optional_number(const std::string& key, double
                                                   bool open_max) {
   const nlohmann::json* v = lookup(key);
   if (!v) return std::nullopt;
-  if (!v->is_number()) fail(key, detail::concat("expected a number, got ", type_name(*v), " ", v->dump()));
+  if (!v->is_number()) fail(key, detail::concat("expected a number, got ", type_name(*v), " ", json_excerpt(*v)));
   const double x = v->get<double>();
   const bool below = open_min ? !(x > min) : !(x >= min);
   const bool above = open_max ? !(x < max) : !(x <= max);
   if (!std::isfinite(x) || below || above)
-    fail(key, detail::concat(v->dump(), " is outside the valid range ", range_text(min, max, open_min, open_max)));
+    fail(key, detail::concat(json_excerpt(*v), " is outside the valid range ", range_text(min, max, open_min, open_max)));
   return x;
 }
 
@@ -73,16 +108,20 @@ int JsonObject::integer(const std::string& key, std::optional<int> fallback, int
     if (!fallback) fail(key, detail::concat("missing (an integer in [", min, ", ", max, "] is required)"));
     return *fallback;
   }
-  if (!v->is_number_integer()) fail(key, detail::concat("expected an integer, got ", type_name(*v), " ", v->dump()));
-  const long long x = v->get<long long>();
-  if (x < min || x > max) fail(key, detail::concat(x, " is outside the valid range [", min, ", ", max, "]"));
+  if (!v->is_number_integer()) fail(key, detail::concat("expected an integer, got ", type_name(*v), " ", json_excerpt(*v)));
+  // An unsigned integer above LLONG_MAX (18446744073709551615) would read as a negative long long: compare it,
+  // and quote it, as written.
+  const bool huge = v->is_number_unsigned() && v->get<unsigned long long>() > static_cast<unsigned long long>(max);
+  const long long x = huge ? 0 : v->get<long long>();
+  if (huge || x < min || x > max)
+    fail(key, detail::concat(json_excerpt(*v), " is outside the valid range [", min, ", ", max, "]"));
   return static_cast<int>(x);
 }
 
 bool JsonObject::boolean(const std::string& key, bool fallback) {
   const nlohmann::json* v = lookup(key);
   if (!v) return fallback;
-  if (!v->is_boolean()) fail(key, detail::concat("expected true or false, got ", v->dump()));
+  if (!v->is_boolean()) fail(key, detail::concat("expected true or false, got ", json_excerpt(*v)));
   return v->get<bool>();
 }
 
@@ -93,7 +132,7 @@ std::string JsonObject::string(const std::string& key, std::optional<std::string
     if (!fallback) fail(key, "missing (a string is required)");
     return *fallback;
   }
-  if (!v->is_string()) fail(key, detail::concat("expected a string, got ", type_name(*v), " ", v->dump()));
+  if (!v->is_string()) fail(key, detail::concat("expected a string, got ", type_name(*v), " ", json_excerpt(*v)));
   const std::string s = v->get<std::string>();
   if (!choices.empty() && std::find(choices.begin(), choices.end(), s) == choices.end()) {
     std::string valid;
@@ -110,12 +149,12 @@ Eigen::VectorXd JsonObject::vector(const std::string& key, int size, std::option
     return *fallback;
   }
   if (!v->is_array() || static_cast<int>(v->size()) != size)
-    fail(key, detail::concat("expected an array of ", size, " numbers, got ", v->dump()));
+    fail(key, detail::concat("expected an array of ", size, " numbers, got ", json_excerpt(*v)));
   Eigen::VectorXd out(size);
   for (int i = 0; i < size; ++i) {
     const nlohmann::json& e = (*v)[i];
     if (!e.is_number() || !std::isfinite(e.get<double>()))
-      fail(key, detail::concat("entry ", i, " is ", e.dump(), ", expected a finite number"));
+      fail(key, detail::concat("entry ", i, " is ", json_excerpt(e), ", expected a finite number"));
     out[i] = e.get<double>();
   }
   return out;
@@ -124,12 +163,13 @@ Eigen::VectorXd JsonObject::vector(const std::string& key, int size, std::option
 std::vector<int> JsonObject::integers(const std::string& key, int min, int max) {
   const nlohmann::json* v = lookup(key);
   if (!v) return {};
-  if (!v->is_array()) fail(key, detail::concat("expected an array of integers, got ", v->dump()));
+  if (!v->is_array()) fail(key, detail::concat("expected an array of integers, got ", json_excerpt(*v)));
   std::vector<int> out;
   for (std::size_t i = 0; i < v->size(); ++i) {
     const nlohmann::json& e = (*v)[i];
-    if (!e.is_number_integer() || e.get<long long>() < min || e.get<long long>() > max)
-      fail(key, detail::concat("entry ", i, " is ", e.dump(), ", expected an integer in [", min, ", ", max, "]"));
+    const bool huge = e.is_number_unsigned() && e.get<unsigned long long>() > static_cast<unsigned long long>(max);
+    if (!e.is_number_integer() || huge || e.get<long long>() < min || e.get<long long>() > max)
+      fail(key, detail::concat("entry ", i, " is ", json_excerpt(e), ", expected an integer in [", min, ", ", max, "]"));
     out.push_back(e.get<int>());
   }
   return out;

@@ -13,6 +13,15 @@
 
 namespace bendlab {
 
+/// At most `max_chars` characters of `value` as JSON, nested values beyond depth 3 written "…" and a long text cut
+/// with "…": what an error message quotes of a bad value. Never recursive beyond that depth, so a value nested
+/// 100 000 deep cannot overflow the stack (a full dump() of it did).
+std::string json_excerpt(const nlohmann::json& value, std::size_t max_chars = 80);
+
+/// The deepest nesting of arrays and objects a scene document may have (a scene needs 4); parse_scene_text
+/// refuses deeper text before parsing it.
+inline constexpr int kMaxJsonDepth = 64;
+
 class JsonObject {
  public:
   /// `value` must be a JSON object (else ParameterError naming `path`); `path` is how errors name it ("" for

@@ -1,6 +1,9 @@
 #include <bendlab/scene/scene_parser.hpp>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -14,6 +17,9 @@ namespace bendlab {
 
 namespace {
 constexpr double kInf = 1e300;
+// Mesh lengths (m) are kept within [1e-50, 1e50] so that areas, normals and curvatures (lengths squared and their
+// inverses) stay finite and normal; an overflowing width was reported as a sliver triangle.
+constexpr double kMinLength = 1e-50, kMaxLength = 1e50;
 constexpr int kMaxInt = std::numeric_limits<int>::max();
 
 // A file named in the scene: relative paths are relative to the scene file's directory.
@@ -33,6 +39,31 @@ Enum read_name(JsonObject& j, const std::string& key, Enum fallback, FromString 
   }
 }
 
+// The quantities the energies compute from the material, checked where the scene is read: each field may be in
+// range while a product overflows to inf (E h^3 at E = 1e300) or underflows to 0 (h^3 at h = 1e-300), which the
+// solve would meet only as a non-finite energy blamed on the positions.
+void check_derived_material(const JsonObject& j, const Material& m) {
+  const std::string fields = detail::concat(" (youngs_modulus = ", m.youngs_modulus, " Pa, poisson_ratio = ",
+                                            m.poisson_ratio, ", thickness = ", m.thickness, " m)");
+  // "overflows" (inf), "underflows" (0 or subnormal: D = 0 makes the bending energy vanish), or "" when fine.
+  auto fault = [](double v) -> std::string {
+    return !std::isfinite(v) ? "overflows" : !std::isnormal(v) ? "underflows" : "";
+  };
+  const double d = m.bending_stiffness();
+  if (const std::string f = fault(d); !f.empty())
+    j.fail("", detail::concat("the bending stiffness D = ",
+                              m.bending_stiffness_override ? "bending_stiffness" : "E h^3/(12(1 - nu^2))", " = ", d,
+                              " N m ", f, fields, "; choose values whose D is a normal double, or give "
+                              "bending_stiffness"));
+  const double stretch = m.youngs_modulus * m.thickness, mu = m.lame_mu() * m.thickness;
+  for (const auto& [name, v] : {std::pair<const char*, double>{"E h", stretch}, {"Lame mu h", mu}})
+    if (const std::string f = fault(v); !f.empty())
+      j.fail("", detail::concat("the membrane stiffness ", name, " = ", v, " N/m ", f, fields));
+  if (!std::isfinite(m.lame_lambda() * m.thickness))
+    j.fail("", detail::concat("the membrane stiffness Lame lambda h = ", m.lame_lambda() * m.thickness, " N/m overflows",
+                              fields));
+}
+
 // Reads the material fields present in `j` over `m` (the defaults, or the scene's material for a term).
 void read_material(JsonObject j, Material& m) {
   m.youngs_modulus = j.number("youngs_modulus", m.youngs_modulus, 0.0, kInf, true);
@@ -45,6 +76,7 @@ void read_material(JsonObject j, Material& m) {
   if (d) m.bending_stiffness_override = *d;
   if (kes) m.bending_stiffness_override = *kes * kKesBendingRigidityUnit;
   j.finish();
+  check_derived_material(j, m);
 }
 
 MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
@@ -53,7 +85,7 @@ MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
       j.string("generator", std::nullopt, {"disk", "annulus", "rectangle", "equilateral", "obj"});
   if (generator == "disk" || generator == "annulus") {
     s.kind = generator == "disk" ? MeshSpec::Kind::Disk : MeshSpec::Kind::Annulus;
-    s.radius = j.number("radius", s.radius, 0.0, kInf, true);
+    s.radius = j.number("radius", s.radius, kMinLength, kMaxLength);
     if (s.kind == MeshSpec::Kind::Annulus) {
       s.inner_radius = j.number("inner_radius", std::nullopt, 0.0, s.radius, true, true);
       s.rings = j.integer("rings", s.rings, 1, 100000);
@@ -69,16 +101,16 @@ MeshSpec read_mesh(JsonObject j, const std::string& base_directory) {
     }
   } else if (generator == "rectangle") {
     s.kind = MeshSpec::Kind::Rectangle;
-    s.width = j.number("width", s.width, 0.0, kInf, true);
-    s.height = j.number("height", s.height, 0.0, kInf, true);
+    s.width = j.number("width", s.width, kMinLength, kMaxLength);
+    s.height = j.number("height", s.height, kMinLength, kMaxLength);
     s.nx = j.integer("nx", s.nx, 1, 4000);
     s.ny = j.integer("ny", s.ny, 1, 4000);
     s.pattern = read_name(j, "pattern", s.pattern, pattern_from_string);
   } else if (generator == "equilateral") {
     s.kind = MeshSpec::Kind::Equilateral;
-    s.width = j.number("width", s.width, 0.0, kInf, true);
-    s.height = j.number("height", s.height, 0.0, kInf, true);
-    s.edge_length = j.number("edge_length", s.edge_length, 0.0, kInf, true);
+    s.width = j.number("width", s.width, kMinLength, kMaxLength);
+    s.height = j.number("height", s.height, kMinLength, kMaxLength);
+    s.edge_length = j.number("edge_length", s.edge_length, kMinLength, kMaxLength);
   } else {
     s.kind = MeshSpec::Kind::Obj;
     s.path = resolve_path(base_directory, j.string("path", std::nullopt));
@@ -276,7 +308,7 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
     }
     scene.initial_state.perturbation = i->number("perturbation", 0.0, 0.0, kInf);
     scene.initial_state.perturbation_mode = i->integer("perturbation_mode", 0, 0, 1000);
-    scene.initial_state.seed = static_cast<unsigned>(i->integer("seed", 1, 0, kMaxInt));
+    scene.initial_state.seed = static_cast<unsigned>(i->integer("seed", 1, 0, kMaxInt));  // mt19937 seed
     i->finish();
   }
   auto solver = root.object("solver");
@@ -298,7 +330,41 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
   return scene;
 }
 
+namespace {
+// The deepest nesting of [ and { in `text` outside strings, stopping at the first level beyond kMaxJsonDepth
+// (returns its byte offset through `where`). A linear scan, before the parser sees the text.
+int json_depth(const std::string& text, std::size_t& where) {
+  int depth = 0, deepest = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (depth > kMaxJsonDepth) {
+        where = i;
+        return depth;
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+}  // namespace
+
 Scene parse_scene_text(const std::string& text, const std::string& base_directory) {
+  if (text.size() > kMaxSceneBytes)
+    throw ParameterError(detail::concat("scene: ", text.size(), " bytes, more than the ", kMaxSceneBytes,
+                                        " a scene file may have (a scene is a few kB; meshes belong in OBJ files)"));
+  std::size_t where = 0;
+  if (json_depth(text, where) > kMaxJsonDepth)
+    throw ParameterError(detail::concat("scene: arrays and objects nested deeper than ", kMaxJsonDepth,
+                                        " levels (at byte ", where, "); a scene needs at most 4"));
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(text);
@@ -310,8 +376,22 @@ Scene parse_scene_text(const std::string& text, const std::string& base_director
 }
 
 Scene read_scene(const std::string& path) {
+  // Only a regular file: a directory reads as empty ("unexpected end of input"), /dev/zero never ends and a
+  // FIFO blocks until a writer comes.
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st))
+    throw FileError(detail::concat("cannot read the scene file '", path, "': no such file"));
+  if (std::filesystem::is_directory(st))
+    throw FileError(detail::concat("'", path, "' is a directory, not a scene file (give the .json file in it)"));
+  if (!std::filesystem::is_regular_file(st))
+    throw FileError(detail::concat("'", path, "' is not a regular file (a device, FIFO or socket); give a scene "
+                                   "file (JSON)"));
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxSceneBytes)
+    throw FileError(detail::concat("scene file '", path, "': ", size, " bytes, more than the ", kMaxSceneBytes,
+                                   " a scene file may have (a scene is a few kB; meshes belong in OBJ files)"));
   std::ifstream in(path);
-  if (!in) throw FileError(detail::concat("cannot read the scene file '", path, "'"));
+  if (!in) throw FileError(detail::concat("cannot read the scene file '", path, "': ", std::strerror(errno)));
   std::stringstream text;
   text << in.rdbuf();
   try {

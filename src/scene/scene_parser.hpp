@@ -3,6 +3,7 @@
 /// JSON → Scene. Errors are ParameterError naming the field path (`energies[2].model`), the bad value and the
 /// valid choices; unknown keys are errors; numbers are range-checked. The format is documented in docs/scenes.md.
 
+#include <cstddef>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -31,6 +32,10 @@ inline constexpr double kMaxSceneVertices = 2e6;
 /// (+ nx·ny for criss-cross), make_equilateral_sheet at most (w/a + 1.5)(h/(a·√3/2) + 1.5), since its cell
 /// counts are round(w/a) and round(h/(a·√3/2)). parse_scene refuses more than kMaxSceneVertices.
 double generated_vertex_bound(const MeshSpec& spec);
+
+/// The largest scene file (and text) read, bytes: a scene is a few kB (the largest example 1.3 kB); meshes
+/// belong in OBJ files. A guard against a wrong path (a log, a device) read into memory.
+inline constexpr std::size_t kMaxSceneBytes = 16u << 20;
 
 /// 1 gf·cm²/cm in N·m: 9.80665e-3 N · 1e-4 m² / 1e-2 m (KES-FB2 bending rigidity unit; 1000 mg·cm, Peirce).
 inline constexpr double kKesBendingRigidityUnit = 9.80665e-5;
