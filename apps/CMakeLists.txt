@@ -11,5 +11,6 @@ add_executable(bendlab
   bendlab/sheet_command.cpp
   bendlab/run_command.cpp
   bendlab/study_command.cpp
+  bendlab/output_files.cpp
 )
 target_link_libraries(bendlab PRIVATE bendlab_energies bendlab_solvers bendlab_scene bendlab_study CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -73,12 +73,17 @@ def run(args, model, rings, mode, seed, previous=None, previous_rings=None):
     path = os.path.join(out, "scene.json")
     with open(path, "w") as f:
         json.dump(scene, f, indent=1)
+    # The run writes its own directory (replaced as a whole at its end: docs/scenes.md), beside the scene and the
+    # log; an unconverged run's goes to run.failed/.
+    run_dir = os.path.join(out, "run")
     with open(os.path.join(out, "log.txt"), "w") as log:
-        rc = subprocess.call([args.bendlab, "run", path, "--out", out], stdout=log, stderr=subprocess.STDOUT)
+        rc = subprocess.call([args.bendlab, "run", path, "--out", run_dir], stdout=log, stderr=subprocess.STDOUT)
+    if not os.path.exists(os.path.join(run_dir, "result.json")):
+        run_dir += ".failed"
     start = (f"r{previous_rings}'s drape" if args.start_from else
              (f"mode {mode}" if mode else f"seed {seed}") + (f" from r{previous_rings}" if previous else ""))
     try:
-        with open(os.path.join(out, "result.json")) as f:
+        with open(os.path.join(run_dir, "result.json")) as f:
             r = json.load(f)
     except (OSError, ValueError):
         return f"| {model} | {rings} | {start} | failed (exit {rc}, see {out}/log.txt) | | | | | |", None
@@ -89,7 +94,7 @@ def run(args, model, rings, mode, seed, previous=None, previous_rings=None):
     lam = r.get("stability", {}).get("eigenvalues_J_per_m2", [float("nan")])[0]
     c = r["cusick"]
     return (f"| {model} | {rings} | {start} | {c['drape_coefficient']:.4f} | {c['nodes']} | {energy * 1e3:.5f} | "
-            f"{s['status']} {s['iterations']} | {lam:.2g} | {s['seconds']:.1f} |"), out
+            f"{s['status']} {s['iterations']} | {lam:.2g} | {s['seconds']:.1f} |"), run_dir
 
 
 def richardson(n, f):
@@ -180,7 +185,7 @@ def main():
                 row, out = run(args, model, rings, 0, 1, args.start_from, source_rings)
                 print(row, flush=True)
                 if out:
-                    with open(os.path.join(out, "result.json")) as f:
+                    with open(os.path.join(run_dir, "result.json")) as f:
                         results.append((rings, json.load(f)["cusick"]["drape_coefficient"]))
             if args.extrapolate:
                 report_extrapolation(model, sorted(results))

@@ -1,6 +1,6 @@
 #pragma once
 // The subcommands of the `bendlab` tool. Each registers its options on a CLI11 subcommand and returns the
-// function that runs it (the process exit code: 0 success, 1 a check failed, 2 bad input).
+// function that runs it (the process exit code, one of the kExit* below).
 
 #include <functional>
 
@@ -9,6 +9,17 @@
 #include <bendlab/energies/core/material.hpp>
 
 namespace bendlab::app {
+
+/// The exit codes of every command (README.md, `bendlab --help`).
+inline constexpr int kExitSuccess = 0;      ///< done; for `run`: the solve converged
+inline constexpr int kExitFailed = 1;       ///< a check failed, or the solve did not converge (status in result.json)
+inline constexpr int kExitBadInput = 2;     ///< bad input: a message names what is wrong and what would be valid
+inline constexpr int kExitInternalError = 3;  ///< a bug ("internal error ... please report")
+inline constexpr int kExitInterrupted = 130;  ///< stopped by SIGINT or SIGTERM (128 + SIGINT, the shell's value)
+inline constexpr const char* kExitCodes =
+    "Exit codes: 0 success (run: converged); 1 a check failed or the solve did not converge (run: the status is in "
+    "result.json); 2 bad input (the message names what and where); 3 internal error (a bug: please report it); "
+    "130 interrupted (SIGINT or SIGTERM; run: the last good state is in DIR.interrupted/).";
 
 /// A registered subcommand and the function that runs it after parsing.
 struct Command {
@@ -26,6 +37,9 @@ Command add_curvature_command(CLI::App& app);
 Command add_sheet_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
 Command add_study_command(CLI::App& app);
+
+/// Creates `path` and its parents for a command's --out; FileError (bad input) naming the path and the cause.
+void create_output_directory(const std::string& path);
 
 /// Material options shared by the commands: --E, --nu, --thickness, --D, --density (SI units in the help).
 struct MaterialOptions {

@@ -14,6 +14,8 @@
 #include <bendlab/mesh/topology.hpp>
 #include <bendlab/mesh/vtk_writer.hpp>
 
+#include <bendlab/scene/output_directory.hpp>
+
 #include "commands.hpp"
 
 namespace bendlab::app {
@@ -75,7 +77,7 @@ Command add_roll_demo_command(CLI::App& app) {
             Eigen::VectorXd g;
             objective.gradient(x, g);
 
-            std::filesystem::create_directories(o->out);
+            create_output_directory(o->out);
             const std::string dir = o->out + "/";
             write_obj(dir + "rest.obj", rest);
             write_obj(dir + "rolled.obj", rolled);
@@ -97,7 +99,7 @@ Command add_roll_demo_command(CLI::App& app) {
                                         {"ratio", c.ratio},
                                         {"membrane_energy_J", terms[1]},
                                         {"max_force_N", g.cwiseAbs().maxCoeff()}};
-            std::ofstream(dir + "result.json") << result.dump(2) << "\n";
+            write_text_file(dir + "result.json", result.dump(2) + "\n");
             std::printf("rolled %s sheet (n = %d, %d vertices) onto R = %g m with %s:\n"
                         "  bending energy %.6e J, Kirchhoff (D/2)(1/R^2)A = %.6e J, ratio %.4f\n"
                         "  membrane energy %.3e J (edges across the bend are chords, shorter than their arcs: strain O((l/R)^2))\n"

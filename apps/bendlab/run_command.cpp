@@ -1,10 +1,12 @@
 // `bendlab run SCENE.json --out DIR`: builds the scene, solves or integrates it with a progress line, writes the
-// final state, frames and result.json. Ctrl-C stops at the next iteration or frame and still writes the state.
+// final state, frames and result.json. SIGINT (Ctrl-C) or SIGTERM stops at the next iteration, time step or phase
+// and still writes the last good state (to DIR.interrupted/, exit 130); a second one ends the process at once.
 #include <csignal>
 #include <iostream>
 
 #include <bendlab/scene/scene_parser.hpp>
 #include <bendlab/scene/scene_runner.hpp>
+#include <bendlab/solvers/solver_summary.hpp>
 
 #include "commands.hpp"
 
@@ -12,6 +14,17 @@ namespace bendlab::app {
 
 namespace {
 extern "C" void request_stop(int) { scene_stop_requested() = true; }
+
+// From here on SIGINT and SIGTERM request a stop; SA_RESETHAND makes the second signal act as the default (end the
+// process), for a run stuck in a long factorization.
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = request_stop;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 
 // The files run_scene writes for this scene's `outputs` (obj and vtk can each be switched off).
 std::string written_files(const Scene& scene) {
@@ -32,19 +45,32 @@ Command add_run_command(CLI::App& app) {
   auto scene_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("out");
   command->add_option("scene", *scene_path, "scene file (JSON)")->required();
-  command->add_option("--out", *out, "output directory (created)")->capture_default_str();
+  command->add_option("--out", *out,
+                      "output directory: replaced by a converged run; a run that does not converge writes "
+                      "DIR.failed/, an interrupted one DIR.interrupted/, and leaves DIR as it was")
+      ->capture_default_str();
+  command->footer(kExitCodes);
   return {command, [scene_path, out] {
+            scene_stop_requested() = false;
+            install_stop_handlers();  // before reading: a stop while the scene is read or built is honoured too
             const Scene scene = read_scene(*scene_path);
-            std::signal(SIGINT, request_stop);
             const nlohmann::json result = run_scene(scene, *out, std::cout);
             std::signal(SIGINT, SIG_DFL);
-            std::cout << "status: " << result["status"].get<std::string>() << " (" << result["seconds"].get<double>()
-                      << " s)\n";
+            std::signal(SIGTERM, SIG_DFL);
+            const std::string status = result["status"].get<std::string>();
+            std::cout << "status: " << status << " (" << result["seconds"].get<double>() << " s)\n";
+            if (result.contains("message")) std::cout << "  " << result["message"].get<std::string>() << "\n";
             if (result.contains("cusick"))
               std::cout << "Cusick drape coefficient DC = " << result["cusick"]["drape_coefficient"].get<double>()
                         << ", nodes = " << result["cusick"]["nodes"].get<int>() << "\n";
-            std::cout << "wrote " << *out << "/{" << written_files(scene) << "}\n";
-            return result["usable"].get<bool>() ? 0 : 1;
+            const std::string where = result["output_directory"].get<std::string>();
+            if (result.contains("vertices"))  // the scene was built: its files were written
+              std::cout << "wrote " << where << "/{" << written_files(scene) << "}\n";
+            else
+              std::cout << "wrote " << where << "/result.json\n";
+            if (status == to_string(SolverStatus::Converged)) return kExitSuccess;
+            std::cout << "not converged: " << *out << " was left as it was\n";
+            return status == "interrupted" ? kExitInterrupted : kExitFailed;
           }};
 }
 

@@ -23,6 +23,8 @@
 #include <bendlab/solvers/static_solver.hpp>
 #include <bendlab/solvers/time_integrator.hpp>
 
+#include <bendlab/scene/output_directory.hpp>
+
 #include "commands.hpp"
 
 namespace bendlab::app {
@@ -157,7 +159,7 @@ Command add_sheet_command(CLI::App& app) {
             so.gradient_tolerance = o->gradient_tolerance;
             so.max_step = o->max_step;
             if (o->benchmark_linear_solvers) return benchmark_linear_solvers(energy, dofs, as_dof_vector(rest.V), o->size / o->n);
-            std::filesystem::create_directories(o->out);
+            create_output_directory(o->out);
             const std::string dir = o->out + "/";
             write_obj(dir + "rest.obj", rest);
             nlohmann::json result{{"size_m", o->size},       {"n", o->n},
@@ -196,10 +198,10 @@ Command add_sheet_command(CLI::App& app) {
                 result["stability"] = {{"method", st.method}, {"eigenvalues", st.eigenvalues},
                                        {"saddle", st.saddle}, {"message", st.message}};
               }
-              std::ofstream(dir + "result.json") << result.dump(2) << "\n";
+              write_text_file(dir + "result.json", result.dump(2) + "\n");
               std::printf("wrote %srest.obj, %sdrape.obj, %sdrape.vtk, %sresult.json\n", dir.c_str(), dir.c_str(),
                           dir.c_str(), dir.c_str());
-              return s.usable ? 0 : 1;
+              return s.converged() ? kExitSuccess : kExitFailed;  // an unconverged drape is not an answer
             }
 
             TimeIntegratorOptions to;
@@ -235,7 +237,7 @@ Command add_sheet_command(CLI::App& app) {
             }
             result["dynamic"] = {{"integrator", o->integrator}, {"dt_s", o->dt}, {"frames", o->frames},
                                  {"steps", steps}};
-            std::ofstream(dir + "result.json") << result.dump(2) << "\n";
+            write_text_file(dir + "result.json", result.dump(2) + "\n");
             std::printf("wrote %sframes/frame_0000.{obj,vtk} ... frame_%04d, %sresult.json\n", dir.c_str(),
                         o->frames, dir.c_str());
             return ok ? 0 : 1;

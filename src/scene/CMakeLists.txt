@@ -5,6 +5,7 @@ add_library(bendlab_scene
   scene_builder.cpp
   drape_metrics.cpp
   scene_runner.cpp
+  output_directory.cpp
   shell_course.cpp
   sze_benchmarks.cpp
 )

@@ -12,7 +12,10 @@
 #include <bendlab/mesh/face_areas.hpp>
 #include <bendlab/mesh/obj_io.hpp>
 #include <bendlab/mesh/vtk_writer.hpp>
+#include <bendlab/energies/external/obstacle.hpp>
+#include <bendlab/energies/registry.hpp>
 #include <bendlab/scene/drape_metrics.hpp>
+#include <bendlab/scene/output_directory.hpp>
 #include <bendlab/scene/scene_builder.hpp>
 #include <bendlab/solvers/clamp_motion.hpp>
 #include <bendlab/solvers/continuation.hpp>
@@ -128,6 +131,42 @@ nlohmann::json cusick_metrics(const CusickSpec& c, const BuiltScene& b, const Ei
                          "the rim radius r(phi) after 10 deg smoothing with prominence >= max(1 mm, 0.1 range)"}};
 }
 
+// The scene's geometry and loads checked before anything is solved, so that a scene that cannot give a meaningful
+// result fails at once with the field to change — not after the solve (a Cusick support larger than the specimen
+// gave DC = -2.9e6) or in a file writer (an obstacle through the start state gave a VTK error).
+void check_before_solve(const Scene& scene, const BuiltScene& b) {
+  if (!b.masses.allFinite())
+    throw ParameterError(detail::concat("material.areal_density: ", scene.material.areal_density,
+                                        " kg/m^2 times the rest vertex areas overflows (the masses are not finite)"));
+  if (!b.load.allFinite())
+    throw ParameterError(detail::concat("loads: the total dead load |f| = ", b.load.stableNorm(),
+                                        " N overflows; reduce point_loads, pressure or gravity (x areal_density)"));
+  if (scene.outputs.cusick) {
+    const CusickSpec& c = *scene.outputs.cusick;
+    if (b.topology.boundary_loops.empty())
+      throw ParameterError("outputs.cusick: the mesh has no boundary (rim); the Cusick metrics need a specimen with "
+                           "an outer edge");
+    double reach = 0.0;
+    for (int v = 0; v < b.rest.num_vertices(); ++v)
+      reach = std::max(reach, (b.rest.V.row(v).head<2>().transpose() - c.center).norm());
+    if (!(c.support_radius < reach))
+      throw ParameterError(detail::concat("outputs.cusick.support_radius: ", c.support_radius,
+                                          " m is not inside the specimen, whose rest vertices reach ", reach,
+                                          " m from outputs.cusick.center (", c.center.x(), ", ", c.center.y(),
+                                          "); the support disk must be smaller than the specimen"));
+  }
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
+    for (int v = 0; v < b.rest.num_vertices(); ++v) {
+      const Vec3<double> p = b.start.segment<3>(3 * v);
+      const double d = signed_distance<double>(scene.obstacles[k].obstacle, p);
+      if (!(d > 0.0))
+        throw ParameterError(detail::concat(
+            "obstacles[", k, "]: initial state infeasible: start vertex ", v, " at (", p.x(), ", ", p.y(), ", ",
+            p.z(), ") m is ", d < 0.0 ? "inside" : "on", " the obstacle (signed distance ", d,
+            " m); move the obstacle, or the start (mesh, initial_state), so that the sheet starts outside it"));
+    }
+}
+
 // The mean rest edge length (m), each edge of the topology once.
 double mean_edge_length(const TriangleMesh& rest, const MeshTopology& topology) {
   double sum = 0.0;
@@ -159,12 +198,18 @@ std::atomic<bool>& scene_stop_requested() {
   return flag;
 }
 
-nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, std::ostream& log) {
-  const auto t0 = Clock::now();
-  std::filesystem::create_directories(out_directory);
-  const std::string dir = (std::filesystem::path(out_directory) / "").string();
+namespace {
+// The run itself, writing into `dir` (the temporary directory of run_scene's OutputDirectory), result.json last.
+nlohmann::json run_into(const Scene& scene, const std::string& dir, std::ostream& log, Clock::time_point t0) {
+  if (scene_stop_requested()) {  // stopped while the scene was read: nothing to write but why
+    const nlohmann::json result{{"scene", scene.name}, {"status", "interrupted"}, {"usable", false},
+                                {"message", "stopped before the scene was built"}, {"seconds", seconds_since(t0)}};
+    write_text_file(dir + "result.json", result.dump(2) + "\n");
+    return result;
+  }
   const std::unique_ptr<BuiltScene> built = build_scene(scene);
   const BuiltScene& b = *built;
+  check_before_solve(scene, b);
   if (scene.outputs.obj) write_obj(dir + "rest.obj", b.rest);
 
   // E h/D·ℓ² (ℓ the mean rest edge): the dimensionless stiffness ratio that makes cloth stiff (../shared/FABRICS.md).
@@ -184,29 +229,37 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
   for (const auto& term : b.objective.terms())
     log << "  term " << term->name() << ": " << term->elements().num_elements << " elements of "
         << term->elements().stencil_size << " vertices\n";
-  log << format("  dead loads: |f| = %.4g N; Eh/D * l^2 = %.3g (l = %.4g m, the mean edge)\n", b.load.norm(),
+  log << format("  dead loads: |f| = %.4g N; Eh/D * l^2 = %.3g (l = %.4g m, the mean edge)\n", b.load.stableNorm(),
                 result["stretch_bend_ratio"].get<double>(), edge);
 
   const ObjectiveFunction internal(b.objective);
   const LoadScaledFunction total(internal, b.load, 1.0);
   Eigen::VectorXd x = b.start;
-  std::string status;
+  std::string status, message;
   bool usable = true;
-  scene_stop_requested() = false;
+  // The flag is not cleared here: a stop requested while the scene was read or built must stop the run.
   auto check_stop = [](const IterationRecord&) {
     if (scene_stop_requested()) throw Interrupted{};
   };
 
-  if (scene.static_solve) {
+  if (scene_stop_requested()) {  // stopped during the build: the start state is the last good one
+    status = "interrupted";
+    message = "stopped after the scene was built, before the solve";
+    usable = false;
+  } else if (scene.static_solve) {
     const StaticSpec& st = *scene.static_solve;
     SolverOptions so = st.solver;
     so.log = &log;
     so.callback = check_stop;
     log << "static solve (" << to_string(so.backend) << "), " << st.load_steps << " load step(s)\n";
+    // With stepping (prescribed motion, load steps) the last good state is the last completed step's, which an
+    // interrupt inside a step returns to.
+    Eigen::VectorXd last_good = x;
+    bool stepping = false;
     try {
       if (!b.moving_clamps.empty()) {
         // Prescribed motion: step k moves the clamps to t = k/K and applies the dead loads with factor t.
-        Eigen::VectorXd last_good = x;
+        stepping = true;
         nlohmann::json steps = nlohmann::json::array();
         so.log = nullptr;  // one line per step
         usable = true;
@@ -224,6 +277,7 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
           } else {
             usable = false;
             status = to_string(s.status);
+            message = detail::concat("motion step ", k, " of ", st.load_steps, ": ", s.message);
             x = last_good;
           }
         }
@@ -233,9 +287,10 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
         log << s.report();
         result["solver"] = to_json(s);
         status = to_string(s.status);
+        message = s.message;
         usable = s.usable;
       } else {
-        Eigen::VectorXd last_good = x;
+        stepping = true;
         nlohmann::json steps = nlohmann::json::array();
         so.log = nullptr;  // one line per load step instead
         const auto points = load_stepping(internal, b.load, b.dofs, x, 1.0, st.load_steps, so,
@@ -250,7 +305,8 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
                                           });
         result["load_steps"] = steps;
         usable = !points.empty() && points.back().converged;
-        status = points.empty() ? "no steps" : to_string(points.back().status);
+        status = points.empty() ? "no-load-steps" : to_string(points.back().status);
+        message = detail::concat(points.size(), " of ", st.load_steps, " load steps; the last: ", status);
         // The totals over the steps, under the keys of a single solve's summary, so that a reader of
         // result.json (the study, scripts) finds the cost of the solve in one place either way.
         int iterations = 0;
@@ -269,8 +325,12 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
       }
     } catch (const Interrupted&) {
       status = "interrupted";
+      message = stepping ? "stopped by a signal; the state is the last completed step's"
+                         : "stopped by a signal; the state is the last accepted iterate";
       usable = false;
+      if (stepping) x = last_good;
     }
+    // Only a usable state is worth a stability check (an unusable one is the start, or a failed step's).
     if (usable && st.stability) {
       const StabilityReport r = check_stability(total, b.dofs, x);
       log << "stability (" << r.method << "): " << r.message << "\n";
@@ -292,20 +352,35 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
         << "  frame     time [s]   potential [J]     kinetic [J]  newton-it  elapsed [s]  ETA [s]\n";
     nlohmann::json frames = nlohmann::json::array();
     const auto t_dyn = Clock::now();
-    status = "Converged";
+    status = to_string(SolverStatus::Converged);
+    int unconverged_steps = 0;
+    std::string first_unconverged, first_unconverged_message;
+    bool interrupted = false;
     for (int frame = 1; frame <= dy.frames && usable; ++frame) {
       int iterations = 0;
       for (int k = 0; k < dy.steps_per_frame && usable; ++k) {
         SolverSummary s;
         try {
+          // Checked here as well as in Newton's callback: the explicit scheme runs no Newton.
+          if (scene_stop_requested()) throw Interrupted{};
           s = integrator.step();
         } catch (const Interrupted&) {
-          status = "interrupted", usable = false;
+          status = "interrupted", usable = false, interrupted = true;
+          message = detail::concat("stopped by a signal at t = ", integrator.time(), " s; the state is the last "
+                                   "completed step's");
           break;
         }
         iterations += s.iterations;
-        if (!s.usable) status = to_string(s.status), usable = false;
+        if (!s.usable) {
+          status = to_string(s.status), usable = false;
+          message = detail::concat("step ", integrator.num_steps() + 1, " (t = ", integrator.time(), " s): ",
+                                   s.message);
+        } else if (!s.converged() && unconverged_steps++ == 0) {
+          first_unconverged = to_string(s.status);
+          first_unconverged_message = detail::concat("step ", integrator.num_steps(), ": ", s.message);
+        }
       }
+      if (interrupted && iterations == 0) break;  // nothing new since the last frame written
       x = integrator.positions();
       if (writer) writer->write(frame, integrator.positions(), integrator.velocities());
       const double elapsed = seconds_since(t_dyn);
@@ -318,6 +393,14 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
                         {"kinetic_J", integrator.kinetic_energy()}, {"newton_iterations", iterations}});
     }
     result["frames"] = frames;
+    // A step whose Newton solve stopped unconverged still advances (to its last good iterate): the run goes on,
+    // but its status says it did not converge, so the exit code does not pass it as a converged answer.
+    result["unconverged_steps"] = unconverged_steps;
+    if (usable && unconverged_steps > 0) {
+      status = first_unconverged;
+      message = detail::concat(unconverged_steps, " time step(s) did not converge; the first, ",
+                               first_unconverged_message);
+    }
   }
 
   // The outputs of the final (or last good) state.
@@ -338,9 +421,35 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
   result["terms"] = term_costs(b.objective, x);
   if (scene.outputs.cusick) result["cusick"] = cusick_metrics(*scene.outputs.cusick, b, x);
   result["status"] = status;
+  if (!message.empty()) result["message"] = message;
   result["usable"] = usable;
   result["seconds"] = seconds_since(t0);
-  std::ofstream(dir + "result.json") << result.dump(2) << "\n";
+  write_text_file(dir + "result.json", result.dump(2) + "\n");
+  return result;
+}
+}  // namespace
+
+nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, std::ostream& log) {
+  const auto t0 = Clock::now();
+  OutputDirectory out(out_directory);
+  nlohmann::json result;
+  try {
+    result = run_into(scene, out.path(), log, t0);
+  } catch (const std::exception& e) {
+    // The run's own files so far, and why it stopped, go to DIR.failed/; DIR keeps the previous result.
+    try {
+      const nlohmann::json failed{{"scene", scene.name}, {"status", "error"}, {"usable", false},
+                                  {"message", e.what()}, {"seconds", seconds_since(t0)}};
+      write_text_file(out.path() + "result.json", failed.dump(2) + "\n");
+      log << "run failed; its files so far are in '" << out.keep(".failed") << "'\n";
+    } catch (const std::exception&) {  // the original error is the one to report
+    }
+    throw;
+  }
+  const std::string& status = result["status"].get_ref<const std::string&>();
+  result["output_directory"] = status == to_string(SolverStatus::Converged) ? out.commit()
+                               : status == "interrupted"                    ? out.keep(".interrupted")
+                                                                            : out.keep(".failed");
   return result;
 }
 

@@ -103,8 +103,9 @@ StudyRun CusickProblem::run(const ModelInfo& model, const std::string& pattern, 
   scene.static_solve->solver.max_iterations = 1000;
   scene.outputs.obj = scene.outputs.vtk = false;
   const std::string dir = out_directory_ + "/" + safe(model.id) + "_" + pattern + "_" + std::to_string(resolution);
-  std::filesystem::create_directories(dir);
-  std::ofstream log(dir + "/log.txt");
+  // The log beside the run's directory, not in it: run_scene replaces the directory as a whole when it ends.
+  std::filesystem::create_directories(out_directory_);
+  std::ofstream log(dir + ".log.txt");
 
   StudyRun r;
   r.model = model.id;

@@ -24,7 +24,7 @@ std::string scratch_directory_path(const std::string& name) {
 // An empty scratch directory for one test's outputs.
 std::string scratch_directory(const std::string& name) {
   const std::string dir = scratch_directory_path(name);
-  std::filesystem::remove_all(dir);
+  for (const char* suffix : {"", ".failed", ".interrupted"}) std::filesystem::remove_all(dir + suffix);
   return dir;
 }
 
@@ -289,8 +289,9 @@ TEST_CASE("Obstacle example scenes: NLopt and Ceres end above the obstacle, neve
     return (x - ball.centre).head<2>().norm() < ball.radius && x.z() < ball.centre.z();
   };
   INFO(backend << " on " << name);
-  run(s, "obstacle_" + backend + "_" + name);
-  const TriangleMesh final_state = read_obj(scratch_directory_path("obstacle_" + backend + "_" + name) + "/final.obj");
+  // An unconverged run's files are in DIR.failed (docs/scenes.md, "Where the files go"): read them where it says.
+  const nlohmann::json r = run(s, "obstacle_" + backend + "_" + name);
+  const TriangleMesh final_state = read_obj(r["output_directory"].get<std::string>() + "/final.obj");
   for (int v = 0; v < final_state.num_vertices(); ++v) {
     const Eigen::Vector3d x = final_state.V.row(v).transpose();
     INFO("vertex " << v << " at " << x.transpose());
