@@ -19,3 +19,18 @@ endforeach()
 # The closing line names only the files the scene's `outputs` asked for (here no final.vtk).
 bendlab_cli_test(run_names_written_files 0 "wrote [^\n]*/\\{rest\\.obj, final\\.obj, result\\.json\\}"
                  run ${dir}/clamped_disk_no_vtk.json --out ${out}/no_vtk)
+# Hostile input and faults (issue 19): one test per case of hostile.py, each asserting the exit code, a message
+# fragment and the state of the output directory afterwards. Each runs in seconds (label fast).
+execute_process(COMMAND /usr/bin/python3 -c
+                "import sys; sys.path.insert(0, '${dir}'); import hostile; print(';'.join(sorted(hostile.CASES)))"
+                OUTPUT_VARIABLE hostile_cases OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE hostile_rc)
+if(NOT hostile_rc EQUAL 0 OR hostile_cases STREQUAL "")
+  message(FATAL_ERROR "tests/cli/hostile.py: cannot list its cases")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${dir}/hostile.py)
+foreach(case ${hostile_cases})
+  add_test(NAME cli_hostile_${case}
+           COMMAND /usr/bin/python3 ${dir}/hostile.py --bendlab $<TARGET_FILE:bendlab> --work ${out}/hostile ${case})
+  set_tests_properties(cli_hostile_${case} PROPERTIES LABELS fast SKIP_RETURN_CODE 77 TIMEOUT 120
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1")
+endforeach()

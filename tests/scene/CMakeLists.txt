@@ -3,5 +3,6 @@ bendlab_add_test_binary(test_scene
   scene_parser.cpp
   cusick.cpp
   shell_course.cpp
+  faults.cpp
 )
 target_link_libraries(test_scene PRIVATE bendlab_scene)
