@@ -129,12 +129,11 @@ def nlopt_failing_at_first_iteration_not_usable():
     # stability check must not call it a minimum.
     s = scene("s.json", loads={"point_loads": [{"vertex": 60, "force": [0, 0, 1e12]}]},
               solver={"backend": "nlopt-lbfgs", "max_iterations": 50, "stability": True})
-    out = run(["run", s, "--out", "o"], 1, r"status: (?!converged)")
+    # Measured: NLopt's line search fails at iteration 0 (13 evaluations, result -1).
+    out = run(["run", s, "--out", "o"], 1, r"status: line-search-failed[\s\S]*no iteration was accepted")
     r = result("o.failed")
-    if r["solver"]["iterations"] == 0:
-        check(not r["usable"], "a back end failing at its first iteration is not usable")
-    check("stability" not in r or r["usable"], "stability only on usable results")
-    check("minimum" not in out or r["usable"], "no minimum claimed for an unusable state")
+    check(r["solver"]["iterations"] == 0 and not r["usable"], "failed at its first iteration: not usable")
+    check("stability" not in r and "minimum" not in out, "no stability check on an unusable state")
 
 
 @case

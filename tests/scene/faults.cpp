@@ -9,6 +9,7 @@
 
 #include <bendlab/common/error.hpp>
 #include <bendlab/mesh/obj_io.hpp>
+#include <bendlab/scene/json_reader.hpp>
 #include <bendlab/scene/scene_parser.hpp>
 #include <bendlab/scene/scene_runner.hpp>
 
@@ -81,4 +82,33 @@ TEST_CASE("An output directory that cannot be made is a FileError naming it, bef
   CHECK_THROWS_AS(run_scene(scene, "", log), FileError);
   CHECK(log.str().empty());  // nothing was built
   std::filesystem::remove(file);
+}
+
+TEST_CASE("A bad value nested 100 000 deep is quoted as a bounded excerpt, not dumped recursively") {
+  // parse_scene on a document built in memory (no text, so no depth check before it): the error path must
+  // not recurse through the value (a recursive dump of it overflowed the stack).
+  nlohmann::json deep = nlohmann::json::array();
+  for (int k = 0; k < 100000; ++k) deep = nlohmann::json::array({std::move(deep)});
+  nlohmann::json document = nlohmann::json::parse(R"({"mesh": {"generator": "disk"}, "energies": [{"model": "stvk"}]})");
+  document["name"] = std::move(deep);
+  try {
+    parse_scene(document);
+    FAIL("a nested array as the name was accepted");
+  } catch (const ParameterError& e) {
+    const std::string message = e.what();
+    CHECK_THAT(message, Catch::Contains("name: expected a string, got array [[[[…]]]]"));
+    CHECK(message.size() < 200);
+  }
+}
+
+TEST_CASE("json_excerpt: at most the budget, containers beyond depth 3 elided") {
+  CHECK(json_excerpt(nlohmann::json::parse("[1, [2, [3, [4, [5]]]]]")) == "[1, [2, [3, […]]]]");
+  CHECK(json_excerpt(nlohmann::json("short")) == "\"short\"");
+  const std::string long_text = json_excerpt(nlohmann::json(std::string(1000, 'x')));
+  CHECK(long_text.size() < 100);
+  nlohmann::json wide = nlohmann::json::array();
+  for (int k = 0; k < 1000; ++k) wide.push_back(k);
+  const std::string cut = json_excerpt(wide);
+  CHECK(cut.size() < 100);
+  CHECK_THAT(cut, Catch::EndsWith(", …]"));
 }
