@@ -13,15 +13,20 @@
 namespace bendlab::app {
 
 namespace {
-extern "C" void request_stop(int) { scene_stop_requested() = true; }
+// The first SIGINT or SIGTERM requests a stop; a second one ends the process at once with the default action
+// (for a run stuck in a long factorization). Only async-signal-safe calls here: an atomic store, signal, raise.
+extern "C" void request_stop(int signal_number) {
+  if (scene_stop_requested().exchange(true)) {
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+  }
+}
 
-// From here on SIGINT and SIGTERM request a stop; SA_RESETHAND makes the second signal act as the default (end the
-// process), for a run stuck in a long factorization.
 void install_stop_handlers() {
   struct sigaction action {};
   action.sa_handler = request_stop;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
+  action.sa_flags = SA_RESTART;  // a write interrupted by the signal resumes instead of failing with EINTR
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }

@@ -367,6 +367,26 @@ def sigint_nlopt_lbfgs():
     check(r["status"] == "interrupted", f"status {r['status']}, not line-search-failed")
 
 
+@case
+def sigint_ceres_lbfgs():
+    s = scene("s.json", mesh={"generator": "disk", "radius": 0.1, "rings": 24},
+              solver={"backend": "ceres-lbfgs", "max_iterations": 100000, "gradient_tolerance": 1e-14})
+    code, output = interrupt(s, signal.SIGINT, r"^\s+3\s+[-+]")
+    check(code == 130, f"exit code {code}\n{output}")
+    check(result("o.interrupted")["status"] == "interrupted", "result.json says interrupted")
+
+
+@case
+def sigterm_newton_load_steps():
+    # Stopped during load step 3 of 200: the state written is the last completed step's.
+    s = scene("s.json", mesh={"generator": "disk", "radius": 0.1, "rings": 12}, solver={"load_steps": 200})
+    code, output = interrupt(s, signal.SIGTERM, r"load step: lambda = 0\.0100")
+    check(code == 130, f"exit code {code}\n{output}")
+    r = result("o.interrupted")
+    check(r["status"] == "interrupted" and "last completed step" in r["message"], "interrupted at a step")
+    check(exists("o.interrupted/final.obj") and not exists("o"), "the last step's state in o.interrupted only")
+
+
 def main():
     global BENDLAB, WORK
     parser = argparse.ArgumentParser()
