@@ -33,6 +33,7 @@ struct ModelCase {
   std::unique_ptr<Objective> objective;  // holds the one term (energy or force)
   ElementList elements;
   Eigen::SparseMatrix<double> h;  // energy models: the term's bound Hessian pattern
+  Eigen::VectorXd x;              // the deformed sheet in the objective's layout (directors, if any, at 0.05 rad)
 };
 
 // Builds the model's objective on the curved rest, or on the flat one when the model rejects the curved rest
@@ -58,7 +59,9 @@ std::unique_ptr<ModelCase> build_case(const ModelInfo& model) {
   }
   // One evaluation of everything the benchmarks time, so that a model that fails at the deformed state (a
   // NumericalError) is reported here, by id, rather than from inside a benchmark loop.
-  const Eigen::VectorXd& x = s.x;
+  c->x = c->objective->layout().with_zero_scalars(s.x);
+  c->objective->layout().scalars(c->x).setConstant(0.05);  // a generic director state
+  const Eigen::VectorXd& x = c->x;
   Eigen::VectorXd g;
   try {
     if (model.is_force_model()) {
@@ -94,7 +97,7 @@ void run(benchmark::State& state, const ModelCase& c, Evaluate evaluate) {
 // Registers the benchmarks of one model. Gradients, forces and Hessians accumulate across iterations (the term's
 // add_* contract); zeroing them would add an O(#DOF) pass per iteration that is not the elements' cost.
 void register_case(const ModelCase& c) {
-  const Eigen::VectorXd& x = bench::model_sheet().x;
+  const Eigen::VectorXd& x = c.x;
   const std::string prefix = "model/" + c.model->id + "/";
   const auto add = [&](const std::string& quantity, auto evaluate) {
     benchmark::RegisterBenchmark((prefix + quantity).c_str(),

@@ -180,7 +180,7 @@ struct InBaseVariables {
   using Variables = typename E::Variables::Base;
   using Params = typename E::Params;
   using Rest = typename E::Rest;
-  static Rest make_rest(const Eigen::Matrix<double, 3 * Variables::kNumVertices, 1>& q, const Params& params) {
+  static Rest make_rest(const Eigen::Matrix<double, num_dofs_of<Variables>(), 1>& q, const Params& params) {
     return E::make_rest(q, params);
   }
   template <class T>

@@ -38,6 +38,7 @@ template <class B, int NumVariables>
 struct PrimitiveOver {
   using Base = B;
   static constexpr int kNumVertices = B::kNumVertices;
+  static constexpr int kNumScalars = num_scalars_of<B>();  ///< scalar unknowns of the stencil (dof_layout.hpp)
   static constexpr int kNumVariables = NumVariables;
   static constexpr bool kIsIdentity = false;
   using BaseVector = Eigen::Matrix<double, B::kNumVariables, 1>;

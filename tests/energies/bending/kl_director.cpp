@@ -108,6 +108,38 @@ TEMPLATE_TEST_CASE("KL-director: derivatives pass the Taylor tests", "[energies]
   }
 }
 
+TEMPLATE_TEST_CASE("KL-director: the closed-form coefficient derivatives equal AD of their definition",
+                   "[energies][bending][director]", KLDirectorTan, KLDirectorSin) {
+  // The model differentiates ψ(c) and takes c's derivatives through the closed-form hinge angle
+  // (MidedgeDirectorCoefficients); InBaseVariables differentiates ψ(c(z)) by the second-order scalar over all 18
+  // variables — the definition. Equal to round-off: 1e-9 relative to the largest entry (the two paths sum ~100
+  // terms of different magnitudes; a wrong term is O(1)). Interior, free and clamped edges; exact and PSD forms.
+  using Exact = ElementEvaluator<TestType>;
+  using Definition = ElementEvaluator<InBaseVariables<TestType>>;
+  std::mt19937 rng(11);
+  const Eigen::VectorXd rest = test::perturbed(patch({0.2, -0.1, 0.3}), 1e-3, rng);
+  using Edge = typename TestType::Edge;
+  for (const std::array<Edge, 3> kind : {std::array{Edge::Interior, Edge::Interior, Edge::Interior},
+                                         std::array{Edge::Free, Edge::Interior, Edge::Clamped}})
+    for (int trial = 0; trial < 3; ++trial) {
+      const typename TestType::Rest r = TestType::make_rest(rest, params(), kind, {1.0, -1.0, 1.0});
+      const Eigen::Matrix<double, 21, 1> q = with_directors(test::perturbed(rest, 2e-3, rng),
+                                                            0.3 * Eigen::Vector3d::Random());
+      typename ElementTraits<TestType>::DofVector g1, g2;
+      typename ElementTraits<TestType>::DofMatrix h1, h2;
+      const double e1 = Exact::hessian(q, r, params(), g1, h1);
+      const double e2 = Definition::hessian(q, r, params(), g2, h2);
+      CHECK(e1 == Approx(e2).epsilon(1e-12));
+      CHECK((g1 - g2).cwiseAbs().maxCoeff() <= 1e-9 * g2.cwiseAbs().maxCoeff());
+      CHECK((h1 - h2).cwiseAbs().maxCoeff() <= 1e-9 * h2.cwiseAbs().maxCoeff());
+      CHECK(h1 == h1.transpose());  // assembled Hessians must be exactly symmetric
+      // PSD form: positive semidefinite to round-off.
+      Exact::hessian(q, r, params(), g1, h1, true);
+      const double smallest = Eigen::SelfAdjointEigenSolver<decltype(h1)>(h1).eigenvalues().minCoeff();
+      CHECK(smallest >= -1e-12 * h1.cwiseAbs().maxCoeff());
+    }
+}
+
 TEST_CASE("KL-director: the registered models pass the derivative check on a sheet", "[energies][bending][director]") {
   for (const char* id : {"KL-director-tan", "KL-director-sin"}) {
     const TriangleMesh sheet = calibration_sheet("jittered", 4);
