@@ -16,11 +16,7 @@ typename KLDirector<Form>::Rest KLDirector<Form>::make_rest(const Eigen::Matrix<
                                                             std::array<Edge, 3> edge, std::array<double, 3> sign) {
   const Eigen::Vector3d q[3] = {x.segment<3>(0), x.segment<3>(3), x.segment<3>(6)};
   const Eigen::Vector3d a1 = q[1] - q[0], a2 = q[2] - q[0];
-  const double area = 0.5 * a1.cross(a2).norm();
-  // The threshold of KL-midedge's rest (kl_midedge.cpp): below it Ī⁻¹ has entries ~1/(ε-scale height).
-  const double longest = std::max({a1.squaredNorm(), a2.squaredNorm(), (a2 - a1).squaredNorm()});
-  if (!(area > 1e-10 * longest))
-    throw Error(detail::concat("rest face is degenerate (area ", area, " m^2 <= 1e-10 x longest edge^2)"));
+  require_nondegenerate_rest_face(a1, a2);
   Rest rest;
   rest.edge = edge;
   rest.sign = sign;

@@ -47,6 +47,14 @@ Eigen::Matrix3d orthotropic_stiffness(const Eigen::Vector3d& a1, const Eigen::Ve
 
 }  // namespace
 
+void require_nondegenerate_rest_face(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2) {
+  const double area = 0.5 * a1.cross(a2).norm();
+  // The threshold of the hinge and StVK rests: below it Ī⁻¹ has entries ~1/(ε-scale height).
+  const double longest = std::max({a1.squaredNorm(), a2.squaredNorm(), (a2 - a1).squaredNorm()});
+  if (!(area > 1e-10 * longest))
+    throw Error(detail::concat("rest face is degenerate (area ", area, " m^2 <= 1e-10 x longest edge^2)"));
+}
+
 Eigen::Matrix3d midedge_bending_stiffness(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
                                           const KLMidedge::Params& p) {
   const double area = 0.5 * a1.cross(a2).norm();
@@ -70,11 +78,7 @@ KLMidedge::Rest KLMidedge::make_rest(const Eigen::Matrix<double, 18, 1>& x, cons
                                      std::array<bool, 3> free_edge) {
   const Eigen::Vector3d q[3] = {x.segment<3>(0), x.segment<3>(3), x.segment<3>(6)};
   const Eigen::Vector3d a1 = q[1] - q[0], a2 = q[2] - q[0];
-  const double area = 0.5 * a1.cross(a2).norm();
-  // The threshold of the hinge and StVK rests: below it Ī⁻¹ has entries ~1/(ε-scale height).
-  const double longest = std::max({a1.squaredNorm(), a2.squaredNorm(), (a2 - a1).squaredNorm()});
-  if (!(area > 1e-10 * longest))
-    throw Error(detail::concat("rest face is degenerate (area ", area, " m^2 <= 1e-10 x longest edge^2)"));
+  require_nondegenerate_rest_face(a1, a2);
   Rest rest;
   rest.free_edge = free_edge;
   for (int i = 0; i < 3; ++i) {

@@ -118,6 +118,10 @@ struct KLMidedge {
 
 extern template class Term<KLMidedge>;
 
+/// Throws bendlab::Error for a degenerate rest face of edge vectors a1, a2 (m): area ≤ 1e-10 × its longest edge²,
+/// below which Ī⁻¹ of every mid-edge model has entries ~1/(ε-scale height).
+void require_nondegenerate_rest_face(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2);
+
 /// K (J/m²) of a rest face with edge vectors a1 = q1 − q0, a2 = q2 − q0 (m): the bending energy of the face is
 /// ½ δᵀ K δ in the mid-edge coefficients δ = c − c̄ (m), for every mid-edge model (KL-midedge, the director
 /// shells of kl_director.hpp). Isotropic (D, ν) or orthotropic (Params::orthotropic); throws bendlab::Error when

@@ -18,35 +18,18 @@
 #include <bendlab/solvers/time_integrator.hpp>
 
 #include "test_support.hpp"
+#include "bending/midedge_fixtures.hpp"
 
 using namespace bendlab;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kL = 0.01;  // patch size, m
+constexpr double kL = test::kMidedgePatch;  // patch size, m
 
-KLMidedge::Params params(double nu = 0.3) {
-  Material m;
-  m.poisson_ratio = nu;
-  return KLMidedge::Params::from(m);
-}
+KLMidedge::Params params(double nu = 0.3) { return test::midedge_params(nu); }
 
-// The face q0 = (0,0,0), q1 = (ℓ,0,0), q2 = (0.3ℓ,0.9ℓ,0) and, across edge k, the point reflection of q_k
-// through the edge midpoint moved by 0.1ℓ along the edge, turned about the edge by fold[k] (as in
-// kl_midedge.cpp's tests): 18 position DOFs.
-Eigen::VectorXd patch(const Eigen::Vector3d& fold) {
-  const Eigen::Vector3d q[3] = {{0, 0, 0}, {kL, 0, 0}, {0.3 * kL, 0.9 * kL, 0}};
-  Eigen::VectorXd x(18);
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d a = q[(k + 1) % 3], b = q[(k + 2) % 3];
-    const Eigen::Vector3d t = (b - a).normalized();
-    const Eigen::Vector3d p = a + b - q[k] + 0.1 * kL * t;
-    x.segment<3>(3 * k) = q[k];
-    x.segment<3>(9 + 3 * k) = a + Eigen::AngleAxisd(fold[k], t) * (p - a);
-  }
-  return x;
-}
+Eigen::VectorXd patch(const Eigen::Vector3d& fold) { return test::midedge_patch(fold); }
 
 // One director face over 6 vertices and 3 scalars (layout {6, 3}); `boundary` edges have no neighbour.
 template <class Model>
