@@ -11,6 +11,7 @@
 #include <bendlab/energies/registry.hpp>
 #include <bendlab/mesh/generators.hpp>
 #include <bendlab/mesh/topology.hpp>
+#include <bendlab/mesh/unstructured.hpp>
 #include <bendlab/solvers/dof_map.hpp>
 #include <bendlab/solvers/edge_unknowns.hpp>
 #include <bendlab/solvers/energy_function.hpp>
@@ -212,11 +213,10 @@ struct CylinderResult {
   double max_director;    // max |φ| (rad)
 };
 
-// A 1 m sheet of `pattern` with n cells per side rolled onto the cylinder of radius R = 0.5 m along x, positions
+// A 1 m sheet (`pattern` with n cells per side, or any unit-square mesh) rolled onto the cylinder of radius R = 0.5 m along x, positions
 // exact, directors minimised with the positions held (boundary directors held at 0 when `hold_boundary`).
-CylinderResult rolled_cylinder(const char* id, const char* pattern, int n, bool hold_boundary) {
+CylinderResult rolled_sheet(const char* id, const TriangleMesh& sheet, bool hold_boundary) {
   constexpr double kRadius = 0.5;
-  const TriangleMesh sheet = calibration_sheet(pattern, n);
   const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
   const Material material;
   const Objective objective = make_objective(ModelContext{sheet, topology, material}, {id});
@@ -243,6 +243,10 @@ CylinderResult rolled_cylinder(const char* id, const char* pattern, int n, bool 
           objective.layout().scalars(x).cwiseAbs().maxCoeff()};
 }
 
+CylinderResult rolled_cylinder(const char* id, const char* pattern, int n, bool hold_boundary) {
+  return rolled_sheet(id, calibration_sheet(pattern, n), hold_boundary);
+}
+
 }  // namespace
 
 TEST_CASE("KL-director: the rolled cylinder converges to Kirchhoff at second order on every pattern",
@@ -263,6 +267,23 @@ TEST_CASE("KL-director: the rolled cylinder converges to Kirchhoff at second ord
       CHECK(e32 < 1e-3);
       CHECK((e32 <= e16 / std::pow(2.0, 1.5) || e32 < 1e-9));  // exact on lattices where the error is round-off
     }
+}
+
+TEST_CASE("KL-director: the rolled cylinder converges at second order on unstructured meshes",
+          "[energies][bending][director][convergence]") {
+  // A user's own triangulation: Delaunay meshes of Poisson-disk points (mesh/unstructured.hpp), not nested under
+  // refinement, every valence from 4 to 9. Same set-up and assertions as on the patterns above (observed order
+  // >= 1.5 from h = 1/16 to 1/32, error < 1e-3 at 1/32), for two seeds.
+  for (unsigned seed : {3u, 8u}) {
+    const CylinderResult r16 =
+        rolled_sheet("KL-director-tan", make_unstructured_rectangle(1.0, 1.0, 1.0 / 16, seed), true);
+    const CylinderResult r32 =
+        rolled_sheet("KL-director-tan", make_unstructured_rectangle(1.0, 1.0, 1.0 / 32, seed), true);
+    const double e16 = std::abs(r16.interior_ratio - 1.0), e32 = std::abs(r32.interior_ratio - 1.0);
+    INFO("seed " << seed << ": interior ratio " << r16.interior_ratio << ", " << r32.interior_ratio);
+    CHECK(e32 < 1e-3);
+    CHECK(e32 <= e16 / std::pow(2.0, 1.5));
+  }
 }
 
 TEST_CASE("KL-director: the whole rolled sheet converges at first order with held boundary directors",
@@ -353,6 +374,66 @@ TEST_CASE("KL-director: a plate strip clamped by one row converges to the beam a
     INFO(pattern << ": tip error " << e16 << " (n = 16), " << e32 << " (n = 32)");
     CHECK(std::abs(e32) < 5e-3);
     CHECK(std::abs(e32) <= std::abs(e16) / std::pow(2.0, 1.5));
+  }
+}
+
+namespace {
+
+// max over the vertices of |w − w_K(r)| / w_K(0) for a circular plate of radius a = 0.1 m, clamped along its rim by
+// one row of vertices with the boundary directors clamped, under a small uniform load q, on an unstructured disk of
+// edge length a/n. Kirchhoff's clamped plate: w_K(r) = q (a² − r²)² / (64 D) (Timoshenko & Woinowsky-Krieger,
+// Theory of Plates and Shells, §62). q gives w_K(0)/a = 1e-4: the membrane (von Kármán) coupling is O((w/h)²)
+// relative with h the 0.5 mm thickness — (0.01/0.5)² = 4e-4, below the errors asserted.
+double clamped_plate_error(int n, unsigned seed) {
+  const double a = 0.1;
+  const TriangleMesh disk = make_unstructured_disk(a, a / n, seed);
+  const MeshTopology topology = build_topology(disk.F, disk.num_vertices());
+  const Material material;
+  const double d = material.bending_stiffness();
+  const double q = 1e-4 * a * 64.0 * d / std::pow(a, 4);
+  REQUIRE(topology.boundary_loops.size() == 1);
+  const std::vector<int>& rim = topology.boundary_loops.front();
+  const std::vector<int> clamped_edges = topology.boundary_edges;
+  const ModelContext context{disk, topology, material, nullptr, &clamped_edges};
+  const Objective objective = make_objective(context, {"stvk", "KL-director-tan"});
+  const DofLayout& layout = objective.layout();
+  std::vector<int> fixed = vertex_dofs(rim);
+  for (int e : clamped_edges) fixed.push_back(layout.num_position_dofs() + e);
+  const DofMap dofs(layout.num_dofs(), fixed);
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.num_dofs());
+  const Eigen::VectorXd area = lumped_masses(disk, 1.0);
+  for (int v = 0; v < disk.num_vertices(); ++v) load[3 * v + 2] = -q * area[3 * v];
+  const ObjectiveFunction base(objective);
+  const LoadScaledFunction loaded(base, load);
+  Eigen::VectorXd x = layout.with_zero_scalars(as_dof_vector(disk.V));
+  SolverOptions options;
+  options.gradient_tolerance = 1e-10;
+  const SolverSummary summary = newton_solve(loaded, dofs, x, options);
+  INFO(summary.report());
+  REQUIRE(summary.converged());
+  const double w0 = q * std::pow(a, 4) / (64.0 * d);
+  double worst = 0.0;
+  for (int v = 0; v < disk.num_vertices(); ++v) {
+    const double r2 = disk.V.row(v).head<2>().squaredNorm();
+    const double exact = -q * std::pow(a * a - r2, 2) / (64.0 * d);
+    worst = std::max(worst, std::abs(x[3 * v + 2] - exact) / w0);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("KL-director: a clamped circular plate converges on unstructured disks",
+          "[energies][bending][director][convergence]") {
+  // True clamp (one row, boundary directors held) on a Delaunay disk: the whole deflection field converges to
+  // Kirchhoff's. Asserted: the max error falls by at least 2^1.5 from a/8 to a/16 edges (observed order >= 1.5;
+  // the rim is the inscribed polygon, an O(h²) change of the domain) and is below 1.5 % at a/16, for two seeds
+  // (measured 4.67 % → 1.15 % and 4.80 % → 1.15 %: ÷4.0 and ÷4.2, second order).
+  for (unsigned seed : {1u, 2u}) {
+    const double e8 = clamped_plate_error(8, seed), e16 = clamped_plate_error(16, seed);
+    INFO("seed " << seed << ": max |w - w_K| / w_K(0) = " << e8 << " (a/8), " << e16 << " (a/16)");
+    CHECK(e16 < 0.015);
+    CHECK(e16 <= e8 / std::pow(2.0, 1.5));
   }
 }
 
