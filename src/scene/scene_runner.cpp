@@ -373,7 +373,8 @@ nlohmann::json run_into(const Scene& scene, const std::string& dir, std::ostream
     to.newton.callback = check_stop;
     TimeIntegrator integrator(total, b.dofs, b.masses, x, Eigen::VectorXd::Zero(x.size()), to);
     std::unique_ptr<FrameWriter> writer;
-    if (scene.outputs.frames) writer = std::make_unique<FrameWriter>(dir + "frames", b.rest.F, scene.outputs.obj, scene.outputs.vtk);
+    if (scene.outputs.frames)
+      writer = std::make_unique<FrameWriter>(dir + "frames", b.rest.F, scene.outputs.obj, scene.outputs.vtk);
     // Frames hold the positions and velocities of the vertices (the directors are written with the final state).
     const int position_dofs = b.objective.layout().num_position_dofs();
     const auto write_frame = [&](int index) {

@@ -213,8 +213,9 @@ struct CylinderResult {
   double max_director;    // max |φ| (rad)
 };
 
-// A 1 m sheet (`pattern` with n cells per side, or any unit-square mesh) rolled onto the cylinder of radius R = 0.5 m along x, positions
-// exact, directors minimised with the positions held (boundary directors held at 0 when `hold_boundary`).
+// A 1 m sheet (`pattern` with n cells per side, or any unit-square mesh) rolled onto the cylinder of radius
+// R = 0.5 m along x, positions exact, directors minimised with the positions held (boundary directors held at 0
+// when `hold_boundary`).
 CylinderResult rolled_sheet(const char* id, const TriangleMesh& sheet, bool hold_boundary) {
   constexpr double kRadius = 0.5;
   const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
@@ -445,6 +446,7 @@ TEST_CASE("KL-director: bad input is a clear error", "[energies][bending][direct
   const TriangleMesh sheet = calibration_sheet("regular", 2);
   const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
   Objective positions_only(sheet.num_vertices());
-  CHECK_THROWS_WITH(positions_only.add_term(find_model("KL-director-tan").make(ModelContext{sheet, topology, Material{}})),
+  const ModelContext context{sheet, topology, Material{}};
+  CHECK_THROWS_WITH(positions_only.add_term(find_model("KL-director-tan").make(context)),
                     Catch::Contains("scalar unknowns") && Catch::Contains("objective_layout"));
 }
