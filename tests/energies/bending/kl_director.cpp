@@ -380,6 +380,57 @@ TEST_CASE("KL-director: a plate strip clamped by one row converges to the beam a
 
 namespace {
 
+// The flat unit sheet lifted onto the sphere of radius R = 10 m (z = R − √(R² − ρ²), ρ from the centre), the
+// directors minimised with the positions held (boundary ones held at 0); the energy of the faces whose rest
+// centroid lies within 0.25 m of the centre over Kirchhoff's D(1+ν)/R² times their area (κ1 = κ2 = 1/R: the
+// Gaussian term −2(1−ν)K enters through ν).
+double director_sphere_ratio(const TriangleMesh& flat, double nu) {
+  constexpr double kSphere = 10.0;
+  Material m;
+  m.poisson_ratio = nu;
+  const MeshTopology topology = build_topology(flat.F, flat.num_vertices());
+  const Objective objective = make_objective(ModelContext{flat, topology, m}, {"KL-director-tan"});
+  const Eigen::RowVector3d centre(0.5, 0.5, 0.0);
+  Positions lifted = flat.V;
+  for (int v = 0; v < flat.num_vertices(); ++v) {
+    const double rho2 = (flat.V.row(v) - centre).head<2>().squaredNorm();
+    lifted(v, 2) = kSphere - std::sqrt(kSphere * kSphere - rho2);
+  }
+  Eigen::VectorXd x = objective.layout().with_zero_scalars(as_dof_vector(lifted));
+  REQUIRE(minimise_scalar_unknowns(objective, x, topology.boundary_edges).converged());
+  const Eigen::VectorXd energies = objective.terms().front()->element_values(x);
+  double energy = 0.0, area = 0.0;
+  for (int f = 0; f < flat.num_faces(); ++f) {
+    Eigen::RowVector3d c = Eigen::RowVector3d::Zero();
+    for (int k = 0; k < 3; ++k) c += flat.V.row(flat.F(f, k)) / 3.0;
+    if ((c - centre).norm() > 0.25) continue;
+    const Eigen::Vector3d u = (flat.V.row(flat.F(f, 1)) - flat.V.row(flat.F(f, 0))).transpose();
+    const Eigen::Vector3d w = (flat.V.row(flat.F(f, 2)) - flat.V.row(flat.F(f, 0))).transpose();
+    area += 0.5 * u.cross(w).norm();
+    energy += energies[f];
+  }
+  return energy / (m.bending_stiffness() * (1.0 + nu) / (kSphere * kSphere) * area);
+}
+
+}  // namespace
+
+TEST_CASE("KL-director: the sphere measures the Gaussian term on irregular meshes", "[energies][bending][director]") {
+  // KL-midedge is within 1e-3 here only on translation-invariant lattices (1.15–1.20x on jittered spheres,
+  // docs/models.md); the director shell on criss-cross, jittered and unstructured sheets, ν = 0 and 0.4. The lift
+  // is not isometric (metric stretched by O(ρ²/R²) = 6e-4), hence the tolerance 2e-3 at n = 32.
+  for (double nu : {0.0, 0.4}) {
+    const double r_cc = director_sphere_ratio(calibration_sheet("criss-cross", 32), nu);
+    const double r_j = director_sphere_ratio(calibration_sheet("jittered", 32), nu);
+    const double r_u = director_sphere_ratio(make_unstructured_rectangle(1.0, 1.0, 1.0 / 32, 5), nu);
+    INFO("nu = " << nu << ": criss-cross " << r_cc << ", jittered " << r_j << ", unstructured " << r_u);
+    CHECK(r_cc == Approx(1.0).margin(2e-3));
+    CHECK(r_j == Approx(1.0).margin(2e-3));
+    CHECK(r_u == Approx(1.0).margin(2e-3));
+  }
+}
+
+namespace {
+
 // max over the vertices of |w − w_K(r)| / w_K(0) for a circular plate of radius a = 0.1 m, clamped along its rim by
 // one row of vertices with the boundary directors clamped, under a small uniform load q, on an unstructured disk of
 // edge length a/n. Kirchhoff's clamped plate: w_K(r) = q (a² − r²)² / (64 D) (Timoshenko & Woinowsky-Krieger,
