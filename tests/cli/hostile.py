@@ -387,6 +387,86 @@ def sigterm_newton_load_steps():
     check(exists("o.interrupted/final.obj") and not exists("o"), "the last step's state in o.interrupted only")
 
 
+# ---- the other commands: one hostile input each (exit 2 with a message naming what is wrong), plus the director
+# shells' `energy`, which must solve its directors and say so ----------------------------------------------------
+
+GRID_REST = os.path.join(HERE, "grid_rest.obj")
+GRID_BENT = os.path.join(HERE, "grid_bent.obj")
+
+
+@case
+def energy_rest_is_dev_zero():
+    run(["energy", "--model", "GH+03", "--rest", "/dev/zero", "--mesh", GRID_BENT], 2,
+        r"/dev/zero: is not a regular file", timeout=10)
+
+
+@case
+def energy_director_model_solves_its_directors():
+    out = run(["energy", "--model", "KL-director-tan", "--rest", GRID_REST, "--mesh", GRID_BENT], 0,
+              r"edge directors minimised at the given positions")
+    check(re.search(r"energy [0-9.e+-]+ J", out), "an energy is printed")
+
+
+@case
+def energy_meshes_do_not_match():
+    other = os.path.join(WORK, "one_face.obj")
+    with open(other, "w") as f:
+        f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    run(["energy", "--model", "GH+03", "--rest", GRID_REST, "--mesh", other], 2, r"does not have the connectivity")
+
+
+@case
+def check_derivatives_unknown_model():
+    run(["check-derivatives", "--model", "nosuch"], 2, r"unknown model id 'nosuch'; valid ids: .*KL-director-tan")
+
+
+@case
+def calibrate_membrane_model():
+    run(["calibrate", "--model", "stvk"], 2, r"'stvk' is a membrane model")
+
+
+@case
+def calibrate_resolutions_not_doubling():
+    run(["calibrate", "--model", "GH+03", "--resolutions", "8,12"], 2, r"the last two doubling")
+
+
+@case
+def curvature_mesh_is_a_directory():
+    run(["curvature", WORK], 2, r"directory")
+
+
+@case
+def roll_unknown_pattern():
+    run(["roll", "--pattern", "zigzag", "--out", "o"], 2, r"unknown triangulation pattern \"zigzag\"; valid names")
+
+
+@case
+def study_unknown_problem():
+    cusick = os.path.join(HERE, "..", "..", "examples", "scenes", "cusick_drape.json")
+    run(["study", "--cusick-scene", cusick, "--problems", "nosuch", "--out", "o"], 2,
+        r"unknown problem 'nosuch'; valid: cylinder")
+
+
+@case
+def study_cusick_scene_missing():
+    run(["study", "--cusick-scene", "missing.json", "--out", "o"], 2, r"cannot read the scene file 'missing.json'")
+
+
+@case
+def robustness_unknown_flag():
+    run(["robustness", "--bogus"], 2, r"--bogus")
+
+
+@case
+def models_unknown_flag():
+    run(["models", "--bogus"], 2, r"--bogus")
+
+
+@case
+def sheet_unknown_backend():
+    run(["sheet", "--backend", "nosuch", "--out", "o"], 2, r"solver back end 'nosuch' unknown; valid: newton")
+
+
 def main():
     global BENDLAB, WORK
     parser = argparse.ArgumentParser()
