@@ -23,6 +23,25 @@ namespace {
 // the region's edge (the disk generator puts one at radius k·R/rings) is held whatever the round-off.
 constexpr double kRegionSlack = 1e-9;
 
+// The vertices whose rest xy-position lies within `radius` (+ the slack) of `center`, in index order.
+std::vector<int> vertices_in_disk(const TriangleMesh& rest, const Eigen::Vector2d& center, double radius) {
+  std::vector<int> inside;
+  for (int v = 0; v < rest.num_vertices(); ++v)
+    if ((rest.V.row(v).head<2>().transpose() - center).norm() <= radius + kRegionSlack) inside.push_back(v);
+  return inside;
+}
+
+// The vertices whose rest position lies in the box [min, max] (± the slack), in index order.
+std::vector<int> vertices_in_box(const TriangleMesh& rest, const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+  std::vector<int> inside;
+  for (int v = 0; v < rest.num_vertices(); ++v) {
+    const Eigen::Vector3d x = rest.V.row(v).transpose();
+    if ((x.array() >= min.array() - kRegionSlack).all() && (x.array() <= max.array() + kRegionSlack).all())
+      inside.push_back(v);
+  }
+  return inside;
+}
+
 std::vector<int> fixed_vertices(const ConstraintSpec& c, const TriangleMesh& rest,
                                 std::vector<BuiltScene::MovingClamp>& moving) {
   std::vector<int> fixed;
@@ -34,27 +53,19 @@ std::vector<int> fixed_vertices(const ConstraintSpec& c, const TriangleMesh& res
   }
   for (std::size_t k = 0; k < c.clamp_disks.size(); ++k) {
     const auto& d = c.clamp_disks[k];
-    const std::size_t before = fixed.size();
-    for (int v = 0; v < rest.num_vertices(); ++v)
-      if ((rest.V.row(v).head<2>().transpose() - d.center).norm() <= d.radius + kRegionSlack) fixed.push_back(v);
-    if (fixed.size() == before)
+    const std::vector<int> inside = vertices_in_disk(rest, d.center, d.radius);
+    fixed.insert(fixed.end(), inside.begin(), inside.end());
+    if (inside.empty())
       throw ParameterError(detail::concat("constraints.clamp_disks[", k, "]: no rest vertex within ", d.radius,
                                           " m of (", d.center.x(), ", ", d.center.y(), ")"));
   }
   for (std::size_t k = 0; k < c.clamp_boxes.size(); ++k) {
     const auto& b = c.clamp_boxes[k];
-    const std::size_t before = fixed.size();
-    for (int v = 0; v < rest.num_vertices(); ++v) {
-      const Eigen::Vector3d x = rest.V.row(v).transpose();
-      if ((x.array() >= b.min.array() - kRegionSlack).all() && (x.array() <= b.max.array() + kRegionSlack).all())
-        fixed.push_back(v);
-    }
-    if (fixed.size() == before)
+    const std::vector<int> held = vertices_in_box(rest, b.min, b.max);
+    fixed.insert(fixed.end(), held.begin(), held.end());
+    if (held.empty())
       throw ParameterError(detail::concat("constraints.clamp_boxes[", k, "]: no rest vertex in the box"));
-    if (b.motion) {
-      const std::vector<int> held(fixed.begin() + static_cast<long>(before), fixed.end());
-      moving.push_back({*b.motion, held, clamp_rest_positions(held, as_dof_vector(rest.V))});
-    }
+    if (b.motion) moving.push_back({*b.motion, held, clamp_rest_positions(held, as_dof_vector(rest.V))});
   }
   std::sort(fixed.begin(), fixed.end());
   fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
@@ -88,18 +99,8 @@ std::vector<int> support_vertices(const ConstraintSpec::Support& u, std::size_t 
       held = loops[loop];
       break;
     }
-    case Support::Region::Circle:
-      for (int v = 0; v < rest.num_vertices(); ++v)
-        if ((rest.V.row(v).head<2>().transpose() - u.circle.center).norm() <= u.circle.radius + kRegionSlack)
-          held.push_back(v);
-      break;
-    case Support::Region::Box:
-      for (int v = 0; v < rest.num_vertices(); ++v) {
-        const Eigen::Vector3d x = rest.V.row(v).transpose();
-        if ((x.array() >= u.min.array() - kRegionSlack).all() && (x.array() <= u.max.array() + kRegionSlack).all())
-          held.push_back(v);
-      }
-      break;
+    case Support::Region::Circle: held = vertices_in_disk(rest, u.circle.center, u.circle.radius); break;
+    case Support::Region::Box: held = vertices_in_box(rest, u.min, u.max); break;
     case Support::Region::Vertices:
       for (std::size_t i = 0; i < u.vertices.size(); ++i)
         if (u.vertices[i] >= rest.num_vertices())

@@ -23,9 +23,9 @@ SolverOptions scalar_unknown_options();
 /// Minimises `objective` over its scalar unknowns with every position in x held, and the scalars listed in
 /// `held_scalars` (indices k ∈ [0, S), e.g. the directors of clamped edges) held at their values in x; the
 /// others start from x's values. On return x's scalar block holds the result (its positions are untouched).
-/// With no scalar unknowns nothing is solved and the summary says converged. Newton with the exact Hessian plus
-/// a diagonal shift when needed (options.psd is set to DiagonalShift unless the caller chose otherwise through
-/// `options`), tolerances from `options`. Throws PreconditionError for a wrong size or an index out of range.
+/// With no scalar unknowns nothing is solved and the summary says converged. Newton with `options` (by default
+/// scalar_unknown_options: the exact Hessian plus a diagonal shift when needed). Throws PreconditionError for a
+/// wrong size or an index out of range.
 SolverSummary minimise_scalar_unknowns(const Objective& objective, Eigen::VectorXd& x,
                                        const std::vector<int>& held_scalars = {},
                                        const SolverOptions& options = scalar_unknown_options());

@@ -315,6 +315,32 @@ TEST_CASE("KL-director: free boundary directors are moment free", "[energies][be
 
 namespace {
 
+// The equilibrium of `stvk` + `KL-director-tan` on the flat `mesh` under a uniform transverse load q (N/m², −z,
+// on the lumped vertex areas), with `held_vertices` held and the boundary edges `clamped_edges` clamped (their
+// directors held at 0): Newton to |g| <= 1e-10 |g0|, required to converge. The full state (positions, directors).
+Eigen::VectorXd solve_clamped_under_load(const TriangleMesh& mesh, const MeshTopology& topology,
+                                         const Material& material, const std::vector<int>& held_vertices,
+                                         const std::vector<int>& clamped_edges, double q) {
+  const ModelContext context{mesh, topology, material, nullptr, &clamped_edges};
+  const Objective objective = make_objective(context, {"stvk", "KL-director-tan"});
+  const DofLayout& layout = objective.layout();
+  std::vector<int> fixed = vertex_dofs(held_vertices);
+  for (int e : clamped_edges) fixed.push_back(layout.num_position_dofs() + e);
+  const DofMap dofs(layout.num_dofs(), fixed);
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.num_dofs());
+  const Eigen::VectorXd area = lumped_masses(mesh, 1.0);  // 3 entries per vertex: its lumped area (m²)
+  for (int v = 0; v < mesh.num_vertices(); ++v) load[3 * v + 2] = -q * area[3 * v];
+  const ObjectiveFunction base(objective);
+  const LoadScaledFunction loaded(base, load);
+  Eigen::VectorXd x = layout.with_zero_scalars(as_dof_vector(mesh.V));
+  SolverOptions options;
+  options.gradient_tolerance = 1e-10;
+  const SolverSummary summary = newton_solve(loaded, dofs, x, options);
+  INFO(summary.report());
+  REQUIRE(summary.converged());
+  return x;
+}
+
 // Relative tip-deflection error of a cantilever plate strip (L = 1 m along x, width 0.25 m, n cells along x and
 // n/4 across) clamped along x = 0 by ONE row of vertices with its boundary directors clamped, under a small
 // uniform load q, against the beam solution w(L) = qL⁴/(8D) per unit width (ν = 0: the strip bends like a beam
@@ -334,23 +360,7 @@ double cantilever_tip_error(const char* pattern, int n) {
   for (int e : topology.boundary_edges)
     if (sheet.V(topology.edges[e][0], 0) == 0.0 && sheet.V(topology.edges[e][1], 0) == 0.0) clamped_edges.push_back(e);
   REQUIRE(clamped_edges.size() == static_cast<std::size_t>(n / 4));
-  const ModelContext context{sheet, topology, material, nullptr, &clamped_edges};
-  const Objective objective = make_objective(context, {"stvk", "KL-director-tan"});
-  const DofLayout& layout = objective.layout();
-  std::vector<int> fixed = vertex_dofs(held_vertices);
-  for (int e : clamped_edges) fixed.push_back(layout.num_position_dofs() + e);
-  const DofMap dofs(layout.num_dofs(), fixed);
-  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.num_dofs());
-  const Eigen::VectorXd area = lumped_masses(sheet, 1.0);  // 3 entries per vertex: its lumped area (m²)
-  for (int v = 0; v < sheet.num_vertices(); ++v) load[3 * v + 2] = -q * area[3 * v];
-  const ObjectiveFunction base(objective);
-  const LoadScaledFunction loaded(base, load);
-  Eigen::VectorXd x = layout.with_zero_scalars(as_dof_vector(sheet.V));
-  SolverOptions options;
-  options.gradient_tolerance = 1e-10;
-  const SolverSummary summary = newton_solve(loaded, dofs, x, options);
-  INFO(summary.report());
-  REQUIRE(summary.converged());
+  const Eigen::VectorXd x = solve_clamped_under_load(sheet, topology, material, held_vertices, clamped_edges, q);
   double tip = 0.0;
   int count = 0;
   for (int v = 0; v < sheet.num_vertices(); ++v)
@@ -445,24 +455,7 @@ double clamped_plate_error(int n, unsigned seed) {
   const double q = 1e-4 * a * 64.0 * d / std::pow(a, 4);
   REQUIRE(topology.boundary_loops.size() == 1);
   const std::vector<int>& rim = topology.boundary_loops.front();
-  const std::vector<int> clamped_edges = topology.boundary_edges;
-  const ModelContext context{disk, topology, material, nullptr, &clamped_edges};
-  const Objective objective = make_objective(context, {"stvk", "KL-director-tan"});
-  const DofLayout& layout = objective.layout();
-  std::vector<int> fixed = vertex_dofs(rim);
-  for (int e : clamped_edges) fixed.push_back(layout.num_position_dofs() + e);
-  const DofMap dofs(layout.num_dofs(), fixed);
-  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.num_dofs());
-  const Eigen::VectorXd area = lumped_masses(disk, 1.0);
-  for (int v = 0; v < disk.num_vertices(); ++v) load[3 * v + 2] = -q * area[3 * v];
-  const ObjectiveFunction base(objective);
-  const LoadScaledFunction loaded(base, load);
-  Eigen::VectorXd x = layout.with_zero_scalars(as_dof_vector(disk.V));
-  SolverOptions options;
-  options.gradient_tolerance = 1e-10;
-  const SolverSummary summary = newton_solve(loaded, dofs, x, options);
-  INFO(summary.report());
-  REQUIRE(summary.converged());
+  const Eigen::VectorXd x = solve_clamped_under_load(disk, topology, material, rim, topology.boundary_edges, q);
   const double w0 = q * std::pow(a, 4) / (64.0 * d);
   double worst = 0.0;
   for (int v = 0; v < disk.num_vertices(); ++v) {
