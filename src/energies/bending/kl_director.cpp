@@ -120,6 +120,10 @@ typename MidedgeDirectorCoefficients<Form>::Linearization MidedgeDirectorCoeffic
     for (int k = 0; k < 6; ++k) gh[k] = height.g[k];
     lin.y[i] = 2.0 * height.a * f;
     lin.gradient[i] = (2.0 * f) * gh + (2.0 * height.a * df) * gpsi;
+    lin.jacobian.row(i).setZero();
+    for (int k = 0; k < kLocal; ++k)
+      for (int m = 0; m < map[i][k].count; ++m)
+        lin.jacobian(i, map[i][k].index[m]) += map[i][k].weight[m] * lin.gradient[i][k];
     if (!second_order) continue;
     LocalMatrix& hc = lin.hessian[i];
     for (int k = 0; k < kLocal; ++k)
@@ -134,24 +138,19 @@ typename MidedgeDirectorCoefficients<Form>::Linearization MidedgeDirectorCoeffic
 
 template <DirectorForm Form>
 Eigen::Matrix<double, 3, 18> MidedgeDirectorCoefficients<Form>::jacobian_in_base(const Linearization& lin) {
-  const auto& map = local_map();
-  Eigen::Matrix<double, 3, 18> j = Eigen::Matrix<double, 3, 18>::Zero();
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < kLocal; ++k)
-      for (int m = 0; m < map[i][k].count; ++m) j(i, map[i][k].index[m]) += map[i][k].weight[m] * lin.gradient[i][k];
-  return j;
+  return lin.jacobian;
 }
 
 template <DirectorForm Form>
 typename MidedgeDirectorCoefficients<Form>::BaseVector MidedgeDirectorCoefficients<Form>::gradient_in_base(
     const Linearization& lin, const Eigen::Vector3d& gy) {
-  return jacobian_in_base(lin).transpose() * gy;
+  return lin.jacobian.transpose() * gy;
 }
 
 template <DirectorForm Form>
 typename MidedgeDirectorCoefficients<Form>::BaseMatrix MidedgeDirectorCoefficients<Form>::hessian_in_base(
     const Linearization& lin, const Eigen::Vector3d& gy, const Eigen::Matrix3d& hy, bool project_psd) {
-  const Eigen::Matrix<double, 3, 18> j = jacobian_in_base(lin);
+  const Eigen::Matrix<double, 3, 18>& j = lin.jacobian;
   BaseMatrix h = j.transpose() * hy * j;
   if (!project_psd) {
     const auto& map = local_map();

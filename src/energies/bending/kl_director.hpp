@@ -126,6 +126,7 @@ struct MidedgeDirectorCoefficients : PrimitiveOver<EdgeVectorsAndScalars<6, 3>, 
     Eigen::Vector3d y;                     ///< c_i, m
     std::array<LocalVector, 3> gradient;   ///< ∂c_i/∂(e, a, b, φ)
     std::array<LocalMatrix, 3> hessian;    ///< ∂²c_i/∂(e, a, b, φ)² (second-order linearizations only)
+    Eigen::Matrix<double, 3, 18> jacobian; ///< ∂c/∂z, the local gradients mapped into the base once
   };
 
   template <class Rest>
