@@ -42,6 +42,10 @@ def run(args, model, rings, mode, seed, previous=None, previous_rings=None):
         disk = scene["mesh"]
         scene["mesh"] = {"generator": "annulus", "inner_radius": 0.09 - 0.06 / rings, "radius": 0.15,
                          "rings": rings + 1, "segments": args.segments or 20 * rings}
+        if args.true_clamp:  # the specimen starts at the support edge; its inner boundary is the clamp line
+            scene["mesh"].update({"inner_radius": 0.09, "rings": rings})
+            del scene["constraints"]["clamp_disks"]
+            scene["constraints"]["supports"] = [{"type": "clamp", "boundary": "inner"}]
         if "grading" in disk:
             scene["mesh"]["grading"] = disk["grading"]
     if args.absolute_gradient_tolerance is not None:
@@ -66,7 +70,7 @@ def run(args, model, rings, mode, seed, previous=None, previous_rings=None):
     grading = scene["mesh"].get("grading", {}).get("exponent", 1)
     start_tag = (f"from_r{previous_rings}" if args.start_from else (f"mode{mode}" if mode else f"seed{seed}")
                  + ("_nested" if args.nested else ""))
-    tag = (("annulus_" if args.annulus else "") + f"{model}_s{scene['mesh'].get('segments', 6)}_l{scene['solver'].get('load_steps', 1)}_g{grading:g}_"
+    tag = (("annulus_" if args.annulus else "") + ("clamp_" if args.true_clamp else "") + f"{model}_s{scene['mesh'].get('segments', 6)}_l{scene['solver'].get('load_steps', 1)}_g{grading:g}_"
            + (f"E{args.youngs_modulus:g}_" if args.youngs_modulus else "") + f"r{rings}_" + start_tag)
     out = os.path.join(args.out, tag)
     os.makedirs(out, exist_ok=True)
@@ -95,6 +99,12 @@ def run(args, model, rings, mode, seed, previous=None, previous_rings=None):
     c = r["cusick"]
     return (f"| {model} | {rings} | {start} | {c['drape_coefficient']:.4f} | {c['nodes']} | {energy * 1e3:.5f} | "
             f"{s['status']} {s['iterations']} | {lam:.2g} | {s['seconds']:.1f} |"), run_dir
+
+
+def run_rings(run_dir):
+    """The mesh.rings of an earlier run: its output directory (rest.obj, final.obj) lies beside its scene.json."""
+    with open(os.path.join(os.path.dirname(os.path.normpath(run_dir)), "scene.json")) as f:
+        return json.load(f)["mesh"]["rings"]
 
 
 def richardson(n, f):
@@ -153,6 +163,10 @@ def main():
                    help="mesh the specimen as a polar lattice (generator annulus) instead of the disk: RINGS radial "
                         "cells from the 9 cm support edge to the rim plus one inside it for the clamp, 20*RINGS "
                         "vertices per ring (--segments overrides), the scene's grading")
+    p.add_argument("--true-clamp", action="store_true",
+                   help="with --annulus: the specimen starts at the 9 cm support edge and is clamped on its inner "
+                        "boundary (constraints.supports, one row; for the director shells, whose boundary directors "
+                        "are then held at rest) instead of by two rows of a disk")
     p.add_argument("--psd", default=None, help="solver.psd (default: the scene's)")
     p.add_argument("--absolute-gradient-tolerance", type=float, default=None,
                    help="solver.absolute_gradient_tolerance in J/m (default: the scene's)")
@@ -163,12 +177,17 @@ def main():
     p.add_argument("--from", dest="start_from", metavar="RUN", default=None,
                    help="start every mesh from this earlier run's drape (its output directory, with rest.obj and "
                         "final.obj; initial_state.transfer, one load step) instead of a mode or seed")
+    p.add_argument("--continue-from", metavar="RUN", default=None,
+                   help="with --nested: the first mesh starts from this earlier run's drape (its output directory, "
+                        "beside its scene.json) instead of the mode or seed, continuing an interrupted chain")
     p.add_argument("--extrapolate", action="store_true",
                    help="after the table: the observed order, Richardson-extrapolated DC and its grid convergence "
                         "index from the three finest runs (one start; h taken as 1/rings)")
     p.add_argument("--bendlab", default=os.path.join(ROOT, "build/apps/bendlab"))
     p.add_argument("--out", default="out/cusick_convergence")
     args = p.parse_args()
+    if args.true_clamp and not args.annulus:
+        sys.exit("cusick_convergence: --true-clamp needs --annulus (only the annulus has the support edge as a boundary)")
     for r in [] if args.annulus else args.rings:
         if r % 5:
             sys.exit(f"cusick_convergence: --rings {r} is not a multiple of 5 (no ring on the 9 cm support edge)")
@@ -177,15 +196,14 @@ def main():
     if args.start_from:
         if args.nested:
             sys.exit("cusick_convergence: --from and --nested exclude each other (one start shape, or a chain)")
-        with open(os.path.join(args.start_from, "scene.json")) as f:
-            source_rings = json.load(f)["mesh"]["rings"]
+        source_rings = run_rings(args.start_from)
         for model in args.models:
             results = []
             for rings in args.rings:
                 row, out = run(args, model, rings, 0, 1, args.start_from, source_rings)
                 print(row, flush=True)
                 if out:
-                    with open(os.path.join(run_dir, "result.json")) as f:
+                    with open(os.path.join(out, "result.json")) as f:
                         results.append((rings, json.load(f)["cusick"]["drape_coefficient"]))
             if args.extrapolate:
                 report_extrapolation(model, sorted(results))
@@ -194,13 +212,19 @@ def main():
         starts = [(mode, 1) for mode in args.modes] + [(0, seed) for seed in args.seeds]
         if args.nested:
             for mode, seed in starts:
-                previous, previous_rings = None, None
+                previous, previous_rings, results = None, None, []
+                if args.continue_from:  # the chain goes on from an earlier run's drape
+                    previous, previous_rings = args.continue_from, run_rings(args.continue_from)
                 for rings in sorted(args.rings):
                     row, previous = run(args, model, rings, mode, seed, previous, previous_rings)
                     previous_rings = rings
                     print(row, flush=True)
                     if previous is None:
                         break  # a failed run leaves nothing to continue from
+                    with open(os.path.join(previous, "result.json")) as f:
+                        results.append((rings, json.load(f)["cusick"]["drape_coefficient"]))
+                if args.extrapolate:
+                    report_extrapolation(model, results)
         else:
             for rings in args.rings:
                 for mode, seed in starts:

@@ -70,7 +70,7 @@ Command add_check_derivatives_command(CLI::App& app) {
             bool all_passed = true;
             nlohmann::json out = nlohmann::json::array();
             for (const ModelInfo* m : models) {
-              if (o->all && !grid && needs_quad_grid(*m)) {  // --all on an OBJ mesh: say so, do not abort
+              if (o->all && !grid && m->needs_quad_grid) {  // --all on an OBJ mesh: say so, do not abort
                 if (!o->json)
                   std::printf("%-8s SKIP  needs a structured quad grid; --mesh has none (not make_rectangle's vertex "
                               "layout)\n", m->id.c_str());

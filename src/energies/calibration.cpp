@@ -81,33 +81,8 @@ Positions small_deflection_cylinder(const Positions& flat, double radius, double
   return bent;
 }
 
-bool is_small_deflection_model(const ModelInfo& model) {
-  if (model.kind != ModelKind::Bending) return false;
-  // The director shells are rotation-invariant KL shells; their energy at positions alone needs a director
-  // solve, which the probe below cannot do.
-  if (model.edge_unknowns) return false;
-  const TriangleMesh sheet = make_rectangle(1.0, 1.0, 4, 4, TriangulationPattern::Regular);
-  const QuadGrid grid = quad_grid_view(4, 4);
-  const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
-  std::unique_ptr<TermBase> term;
-  try {
-    term = model.make(ModelContext{sheet, topology, Material{}, &grid});
-  } catch (const Error&) {
-    return false;  // a model that cannot build on a flat sheet is no plate model
-  }
-  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Positions rotated = sheet.V * rotation.transpose();
-  // A rigid rotation of the flat sheet moves w = (x − x̄)·n̄ affinely, which a linear plate does not see either;
-  // so rotate a bent sheet: about the bending direction's normal axis, a rotation by 1 rad scales a linear
-  // plate's w_xx by cos 1 (energy × 0.29), while a rotation-invariant model keeps its energy to round-off.
-  const Positions bent = small_deflection_cylinder(sheet.V, 2.0, 0.0);
-  const double e0 = term->value(as_dof_vector(bent));
-  const double e1 = term->value(as_dof_vector(Positions(bent * rotation.transpose())));
-  return std::abs(e1 - e0) > 1e-6 * std::abs(e0);
-}
-
 Positions calibration_cylinder(const ModelInfo& model, const Positions& flat, double radius, double bend_direction) {
-  return is_small_deflection_model(model) ? small_deflection_cylinder(flat, radius, bend_direction)
+  return model.small_deflection ? small_deflection_cylinder(flat, radius, bend_direction)
                                           : roll_onto_cylinder(flat, radius, bend_direction);
 }
 
@@ -151,20 +126,6 @@ std::optional<QuadGrid> calibration_grid(const std::string& pattern, int n) {
   return quad_grid_view(n, n);
 }
 
-bool needs_quad_grid(const ModelInfo& model) {
-  const TriangleMesh sheet = make_equilateral_sheet(1.0, 1.0, 0.5);
-  const MeshTopology topology = build_topology(sheet.F, sheet.num_vertices());
-  try {
-    if (model.is_force_model())
-      model.make_force(ModelContext{sheet, topology, Material{}});
-    else
-      model.make(ModelContext{sheet, topology, Material{}});
-  } catch (const ParameterError&) {
-    return true;
-  }
-  return false;
-}
-
 std::string cylinder_calibration_table(const ModelInfo& model, const Material& material,
                                        const std::vector<int>& resolutions, const ScalarUnknownSolver& solve_scalars) {
   BENDLAB_REQUIRE(resolutions.size() >= 2 && resolutions.back() == 2 * resolutions[resolutions.size() - 2],
@@ -178,7 +139,7 @@ std::string cylinder_calibration_table(const ModelInfo& model, const Material& m
   char cell[64];
   // (row label, pattern): grid models see only the grid, so their rows are the two kinds of grid.
   const std::vector<std::pair<std::string, std::string>> rows =
-      needs_quad_grid(model) ? std::vector<std::pair<std::string, std::string>>{{"quad grid", "regular"},
+      model.needs_quad_grid ? std::vector<std::pair<std::string, std::string>>{{"quad grid", "regular"},
                                                                                 {"jittered grid", "jittered"}}
                              : std::vector<std::pair<std::string, std::string>>{
                                    {"regular", "regular"},         {"alternating", "alternating"},

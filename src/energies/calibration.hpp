@@ -29,13 +29,8 @@ Positions roll_onto_cylinder(const Positions& flat, double radius, double bend_d
 /// in that theory, which is not the cylinder it describes.
 Positions small_deflection_cylinder(const Positions& flat, double radius, double bend_direction);
 
-/// Whether the bending model is a small-deflection (linearised) one: on a 4 × 4-cell sheet bent into the
-/// small-deflection cylinder, a rigid rotation by 1 rad about the x axis changes its energy by more than 1e-6
-/// relative (every other bending model is rotation invariant, to round-off).
-bool is_small_deflection_model(const ModelInfo& model);
-
 /// What the calibration bends the flat sheet into for this model: roll_onto_cylinder, or for a
-/// small-deflection model small_deflection_cylinder (same R and ψ).
+/// small-deflection model (ModelInfo::small_deflection) small_deflection_cylinder (same R and ψ).
 Positions calibration_cylinder(const ModelInfo& model, const Positions& flat, double radius, double bend_direction);
 
 /// One measurement of the cylinder calibration.
@@ -79,15 +74,12 @@ TriangleMesh calibration_sheet(const std::string& pattern, int n);
 /// "equilateral".
 std::optional<QuadGrid> calibration_grid(const std::string& pattern, int n);
 
-/// Whether the model needs a quad grid (a grid/thread model): it refuses to build on a mesh without one.
-bool needs_quad_grid(const ModelInfo& model);
-
 /// The calibration table of a bending model as Markdown: for each pattern and bending direction
 /// (0°, 45°, 90° from the x axis), the ratio at each resolution in `resolutions` on the unit square rolled onto
 /// R = 0.5 m, and its Richardson extrapolation to zero mesh size. The boundary strip, where hinges are missing,
 /// makes the ratio converge at first order in the mesh size, so the extrapolation assumes order 1:
 /// r∞ ≈ 2 r(2n) − r(n) from the last two resolutions (which must double).
-/// Rows: for hinge (and other mesh) models every pattern above; for grid models (needs_quad_grid) the
+/// Rows: for hinge (and other mesh) models every pattern above; for grid models (ModelInfo::needs_quad_grid) the
 /// triangulation is irrelevant, so the rows are "quad grid" (the regular rectangle's grid) and "jittered grid".
 std::string cylinder_calibration_table(const ModelInfo& model, const Material& material,
                                        const std::vector<int>& resolutions,

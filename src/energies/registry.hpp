@@ -5,6 +5,7 @@
 /// is added at run time with register_model.
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,31 @@ namespace bendlab {
 enum class ModelKind { Membrane, Bending, External };
 
 std::string to_string(ModelKind kind);
+
+/// On which meshes a bending model converges to the Kirchhoff–Love continuum under refinement (measured:
+/// docs/models.md, the cylinder and sphere tables).
+enum class MeshConsistency {
+  /// A calibrated discrete model: its constant is right only on the lattices of ModelInfo::exact_lattices, and
+  /// elsewhere its error does not vanish with the mesh.
+  CalibratedLattices,
+  /// A continuum discretisation that converges on regular (translation-invariant, valence-6) meshes only
+  /// (KL-midedge, COS00): on jittered or criss-cross meshes it keeps an O(1) error.
+  RegularMeshes,
+  /// Converges on every mesh, unstructured ones included (the director shells).
+  AnyMesh,
+};
+
+std::string to_string(MeshConsistency consistency);
+
+/// The lattices on which a calibrated model's constant is exact for a rolled cylinder (docs/design.md, "Lattice
+/// identities"): there its energy converges to Kirchhoff's as the boundary strip shrinks.
+enum class ExactLattice {
+  Equilateral,             ///< the equilateral lattice, bent about any direction
+  RightIsoscelesGridAxis,  ///< the right-isosceles ("regular") lattice bent about a grid axis
+  SquareGridAxis,          ///< the square quad grid bent about a grid axis (thread models)
+};
+
+std::string to_string(ExactLattice lattice);
 
 struct ModelInfo {
   std::string id;          ///< e.g. "GH+03"
@@ -38,6 +64,23 @@ struct ModelInfo {
   /// (ModelContext::clamped_edges; the director shells). A model without it can only hold positions on a
   /// boundary loop (a simple support) and approximate a clamp by holding an area (two rows of vertices).
   bool boundary_clamp = false;
+  /// A grid (thread) model: its stencils come from the quad grid (ModelContext::grid), so it runs only on meshes
+  /// made as grids (the rectangle generator, an OBJ with a detected quad grid); its factory refuses other meshes.
+  bool needs_quad_grid = false;
+  /// A linear (small-deflection) plate: its energy is a function of the out-of-plane displacement from a flat
+  /// rest state, not of rotation-invariant geometry, so a rigid rotation of a bent sheet changes it. Calibration
+  /// and the studies deflect it by w = s²/(2R) instead of rolling it isometrically.
+  bool small_deflection = false;
+  /// Its factory accepts only a planar rest mesh (a constant Hessian, or w measured from the rest plane).
+  bool flat_rest_only = false;
+  /// Bending models: the meshes on which it converges to the continuum (docs/models.md).
+  MeshConsistency consistency = MeshConsistency::CalibratedLattices;
+  /// Calibrated models: where their constant is exact (asserted by the study: the cylinder error must fall there).
+  std::vector<ExactLattice> exact_lattices = {};
+  /// Measured failures, by check — a study problem's name ("cantilever", src/study) or "hard case: <name>"
+  /// (energies/robustness.hpp) — with what fails and the likely cause. Those checks fail when such a run works,
+  /// so an entry cannot go stale.
+  std::map<std::string, std::string> known_failures = {};
 };
 
 /// All models, in catalogue order.

@@ -242,7 +242,7 @@ std::unique_ptr<BuiltScene> build_scene(const Scene& scene) {
   for (std::size_t k = 0; k < scene.energies.size(); ++k) {
     const EnergySpec& e = scene.energies[k];
     const ModelInfo& model = find_model(e.model);
-    if (needs_quad_grid(model) && !b->grid)
+    if (model.needs_quad_grid && !b->grid)
       throw ParameterError(detail::concat("energies[", k, "].model: ", e.model,
                                           " is a quad-grid model; use mesh.generator \"rectangle\""));
     const ModelContext context{b->rest, b->topology, e.material, b->grid ? &*b->grid : nullptr, &b->clamped_edges};

@@ -1,5 +1,6 @@
 #include <bendlab/study/cantilever_problem.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -56,14 +57,6 @@ std::string CantileverProblem::reference_source() const {
 std::vector<int> CantileverProblem::resolutions(bool quick) const {
   if (quick) return {8, 16};
   return {8, 16, 32};
-}
-
-std::optional<std::string> CantileverProblem::known_failure(const std::string& model) const {
-  if (model == "CK02")
-    return "Newton reaches its iteration limit in the load steps (measured); CK02's energy has a kink at d = L, "
-           "where the flexion spring switches from the buckled-arc law to the tension law (docs/models.md, CK02), the "
-           "likely cause (not verified)";
-  return std::nullopt;
 }
 
 std::vector<std::string> CantileverProblem::patterns(const ModelInfo& model) const {
@@ -134,7 +127,7 @@ StudyRun CantileverProblem::run(const ModelInfo& model, const std::string& patte
   return r;
 }
 
-std::optional<std::string> CantileverProblem::error_must_fall(const std::string& model,
+std::optional<std::string> CantileverProblem::error_must_fall(const ModelInfo& model,
                                                               const std::string& pattern) const {
   // A thread model on the quad grid is, along each warp thread, a discrete elastica with the exact stiffness for
   // bending about a grid axis (docs/design.md, lattice identities), and it has no coupling between warp and weft
@@ -142,7 +135,9 @@ std::optional<std::string> CantileverProblem::error_must_fall(const std::string&
   // their effective Poisson ratio is not 0 (docs/design.md: −1/3 for the hinges on (E), 1 for the mean-curvature
   // models), so a strip free to curve across its width is softer by up to 1/(1 − ν_eff²) — measured here as a
   // bias that does not vanish with the mesh (docs/results/speed_vs_error.md).
-  const bool thread = model == "BHW94" || model == "EWS96" || model == "EB00";
+  const bool thread = std::ranges::find(model.exact_lattices, ExactLattice::SquareGridAxis) !=
+                          model.exact_lattices.end() &&
+                      !model.known_failures.contains(name());
   if (pattern == "regular" && thread)
     return "thread model: a discrete elastica with the exact axis stiffness and no warp-weft coupling "
            "(docs/design.md, lattice identities)";

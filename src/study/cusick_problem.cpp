@@ -76,7 +76,7 @@ std::vector<std::string> CusickProblem::patterns(const ModelInfo& model) const {
 
 std::optional<std::string> CusickProblem::skip_reason(const ModelInfo& model) const {
   if (auto reason = non_bending_reason(model)) return reason;
-  if (needs_quad_grid(model)) return "grid model: the Cusick specimen is a disk mesh, which has no quad grid";
+  if (model.needs_quad_grid) return "grid model: the Cusick specimen is a disk mesh, which has no quad grid";
   return std::nullopt;
 }
 

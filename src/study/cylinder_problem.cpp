@@ -1,5 +1,6 @@
 #include <bendlab/study/cylinder_problem.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -64,22 +65,24 @@ StudyRun CylinderProblem::run(const ModelInfo& model, const std::string& pattern
   return energy_ratio_run(model, pattern, resolution, e, c.ratio);
 }
 
-std::optional<std::string> CylinderProblem::error_must_fall(const std::string& model,
+std::optional<std::string> CylinderProblem::error_must_fall(const ModelInfo& model,
                                                             const std::string& pattern) const {
   // Where docs/design.md ("Lattice identities") and the tables of docs/models.md say the model's constant is exact, the
   // ratio converges to 1 at first order in 1/n (the hinge-free boundary strip): its error must fall.
   const auto [mesh_pattern, degrees] = split_direction(pattern);
   const bool axis = degrees == 0;
-  const bool hinge = model == "GH+03" || model == "BWH+06";
-  const bool equilateral_exact = hinge || model == "BW98" || model == "VCMT95" || model == "EKS03" ||
-                                 model == "MDSB03" || model == "Tau95";
-  const bool grid = model == "BHW94" || model == "EWS96" || model == "EB00" || model == "CK02";
-  if (mesh_pattern == "equilateral" && equilateral_exact)
+  const auto exact_on = [&](ExactLattice lattice) {
+    return std::ranges::find(model.exact_lattices, lattice) != model.exact_lattices.end();
+  };
+  if (model.consistency == MeshConsistency::AnyMesh)
+    return "converges to Kirchhoff on every mesh (ModelInfo::consistency; the boundary layer of the free "
+           "directors falls as 1/n, docs/models.md)";
+  if (mesh_pattern == "equilateral" && exact_on(ExactLattice::Equilateral))
     return "calibrated exactly on the equilateral lattice, every direction (docs/design.md, lattice identities)";
-  if (mesh_pattern == "regular" && axis && hinge)
+  if (mesh_pattern == "regular" && axis && exact_on(ExactLattice::RightIsoscelesGridAxis))
     return "calibrated exactly on the right-isosceles lattice bent about a grid axis "
            "(docs/design.md, lattice identities)";
-  if (mesh_pattern == "regular" && axis && grid)
+  if (mesh_pattern == "regular" && axis && exact_on(ExactLattice::SquareGridAxis))
     return "thread models are exact on the square grid bent about a grid axis (docs/design.md, lattice identities)";
   return std::nullopt;
 }

@@ -17,7 +17,7 @@ class CylinderProblem final : public StudyProblem {
   std::vector<int> resolutions(bool quick) const override;
   std::vector<std::string> patterns(const ModelInfo& model) const override;
   StudyRun run(const ModelInfo& model, const std::string& pattern, int resolution) const override;
-  std::optional<std::string> error_must_fall(const std::string& model, const std::string& pattern) const override;
+  std::optional<std::string> error_must_fall(const ModelInfo& model, const std::string& pattern) const override;
 };
 
 /// Splits a study pattern "regular/45deg" into the mesh pattern ("regular") and the direction in degrees (45);

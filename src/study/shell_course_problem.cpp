@@ -48,7 +48,7 @@ std::vector<std::string> ShellCourseProblem::patterns(const ModelInfo&) const { 
 
 std::optional<std::string> ShellCourseProblem::skip_reason(const ModelInfo& model) const {
   if (auto reason = non_bending_reason(model)) return reason;
-  if (needs_quad_grid(model))
+  if (model.needs_quad_grid)
     return std::string("grid (thread) model: the obstacle-course meshes carry no quad grid (and the roof's rest "
                        "threads are curved out of plane)");
   return std::nullopt;
@@ -77,12 +77,12 @@ StudyRun ShellCourseProblem::run(const ModelInfo& model, const std::string& patt
   return run;
 }
 
-std::optional<std::string> ShellCourseProblem::error_must_fall(const std::string& model,
+std::optional<std::string> ShellCourseProblem::error_must_fall(const ModelInfo& model,
                                                                const std::string& pattern) const {
   // Measured convergence in the course (docs/results/README.md, asserted in tests/scene/shell_course.cpp):
   // KL-midedge converges at second order on the regular simply supported plate, COS00 falls monotonically
   // there from n = 4; both approach the Scordelis–Lo value from below on the regular mesh.
-  const bool shell = model == "KL-midedge" || model == "COS00";
+  const bool shell = model.consistency != MeshConsistency::CalibratedLattices;
   if (shell && pattern == "regular" && kind_ != Kind::ClampedPlate)
     return "continuum Kirchhoff-Love shell on a valence-6 mesh: converges (measured orders in docs/results)";
   return std::nullopt;

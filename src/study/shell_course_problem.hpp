@@ -21,7 +21,7 @@ class ShellCourseProblem final : public StudyProblem {
   std::vector<std::string> patterns(const ModelInfo& model) const override;
   std::optional<std::string> skip_reason(const ModelInfo& model) const override;
   StudyRun run(const ModelInfo& model, const std::string& pattern, int resolution) const override;
-  std::optional<std::string> error_must_fall(const std::string& model, const std::string& pattern) const override;
+  std::optional<std::string> error_must_fall(const ModelInfo& model, const std::string& pattern) const override;
 
  private:
   Kind kind_;

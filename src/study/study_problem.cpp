@@ -5,7 +5,7 @@
 namespace bendlab {
 
 std::vector<std::string> sheet_patterns(const ModelInfo& model) {
-  if (needs_quad_grid(model)) return {"regular", "jittered"};
+  if (model.needs_quad_grid) return {"regular", "jittered"};
   return {"regular", "alternating", "criss-cross", "jittered", "equilateral"};
 }
 

@@ -63,12 +63,10 @@ class StudyProblem {
   virtual void finish(std::vector<StudyRun>& runs) const {}
   /// Whether theory says this run's error must fall as the resolution grows (asserted by the quick mode), and
   /// why; nothing when it does not say so (a bounded bias, a model that depends on the mesh, no theory).
-  virtual std::optional<std::string> error_must_fall(const std::string& model, const std::string& pattern) const {
+  /// Read from the model's registry facts (ModelInfo: consistency, exact_lattices), not from lists of ids.
+  virtual std::optional<std::string> error_must_fall(const ModelInfo& model, const std::string& pattern) const {
     return std::nullopt;
   }
-  /// When this model is known not to converge on this problem: why (the check then reports its runs without a
-  /// finite error as expected, and fails if one does converge, so that the list cannot go stale). Default none.
-  virtual std::optional<std::string> known_failure(const std::string& model) const { return std::nullopt; }
 };
 
 /// The mesh patterns a model can be studied on when the problem uses the 1 m calibration sheets

@@ -84,20 +84,25 @@ void check_runs(const StudyProblem& problem, const std::vector<StudyRun>& runs, 
   for (const StudyRun& r : runs) {
     if (r.skipped) continue;
     const std::string run = problem.name() + " " + r.model + " " + r.pattern + " n=" + std::to_string(r.resolution);
-    const std::optional<std::string> known = problem.known_failure(r.model);
+    // A model known not to converge on this problem (ModelInfo::known_failures): its runs without a finite error
+    // are expected, and one that converges fails the check, so that the entry cannot go stale.
+    const ModelInfo& model = find_model(r.model);
+    const auto entry = model.known_failures.find(problem.name());
+    const std::optional<std::string> known =
+        entry == model.known_failures.end() ? std::nullopt : std::optional<std::string>(entry->second);
     if (!std::isfinite(r.error) && known) {
       checks << "expected failure: " << run << " (" << *known << ")\n";
     } else if (!std::isfinite(r.error)) {
       failures.push_back(run + ": no finite error (" + r.note + ")");
       checks << "FAIL finite error: " << failures.back() << "\n";
     } else if (known) {
-      failures.push_back(run + ": listed as a known failure but converged; update known_failure");
+      failures.push_back(run + ": listed as a known failure but converged; update ModelInfo::known_failures in registry.cpp");
       checks << "FAIL " << failures.back() << "\n";
     }
     series[{r.model, r.pattern}].push_back(&r);
   }
   for (const auto& [key, list] : series) {
-    const std::optional<std::string> why = problem.error_must_fall(key.first, key.second);
+    const std::optional<std::string> why = problem.error_must_fall(find_model(key.first), key.second);
     if (!why || list.size() < 2) continue;
     const auto [coarse, fine] = std::minmax_element(
         list.begin(), list.end(), [](const StudyRun* a, const StudyRun* b) { return a->resolution < b->resolution; });

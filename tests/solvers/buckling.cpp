@@ -95,7 +95,7 @@ TEST_CASE("Compressive buckling: a strip shortened by 5-20 % between clamps take
     // The elastica turns the strip's ends through large angles; a small-deflection model (KP-linear: energy of
     // w = (x − X)·n̄, not rotation invariant) has no elastica to converge to (measured: 0.2 % off at 20 cells and
     // 1.3 % at 40 for c = 0.2, i.e. not converging). Decided by measurement, as the calibration does.
-    if (is_small_deflection_model(model)) continue;
+    if (model.small_deflection) continue;
     for (double c : {0.05, 0.2}) {
       // The clamps hold the end cells (columns 0–1 and nx−1–nx): the elastica spans the rest length between
       // the inner clamp columns, L(1 − 2/nx), shortened by the same fraction c.
