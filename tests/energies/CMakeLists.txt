@@ -46,3 +46,11 @@ bendlab_add_test_binary(test_director
 )
 target_link_libraries(test_director PRIVATE bendlab_solvers bendlab_energies)
 target_include_directories(test_director PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The director shells against Kirchhoff's plates and the heavy elastica (issue 18): their own binary, so that the
+# verification solves build and run apart from the model's unit tests.
+bendlab_add_test_binary(test_director_plates
+  bending/kl_director_plates.cpp
+)
+target_link_libraries(test_director_plates PRIVATE bendlab_study bendlab_solvers bendlab_energies)
+target_include_directories(test_director_plates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
