@@ -469,7 +469,7 @@ void square_point_load(Support support, const std::vector<int>& sizes) {
 }  // namespace
 
 TEST_CASE("KL-director plates: a square under a central point load converges at the order of its singularity",
-          "[energies][bending][director][plates]") {
+          "[energies][bending][director][plates][slow]") {
   square_point_load(Support::Simple, {16, 32});
   square_point_load(Support::Clamped, {16, 32});
 }
@@ -532,8 +532,10 @@ namespace {
 // A strip L = 0.2 m by b = L/8, ν = 0 (so that it bends as a beam of EI = D·b, without anticlastic curvature),
 // h = 1 mm, E = 1e8 Pa (D = 8.33e-3 N·m), clamped along x = 0 by one row of vertices with its boundary directors
 // clamped, under its own weight ρ_A g with ρ_A = α D/(g L³): the heavy elastica of parameter α = q L³/EI. The
-// membrane (stvk, E h = 1e5 N/m) stretches by ρ_A g L/(E h) ≈ 1e-5 (α = 5): measured to move w/L by 7e-6
-// (h = 0.5 mm → 1 mm), below what is asserted; the inextensible elastica is the reference to that order.
+// membrane (stvk, E h = 1e5 N/m) stretches by ρ_A g L/(E h) ≈ 1e-5 (α = 5) to 1.7e-5 (α = 8): measured at α = 8,
+// n = 32, w/L with h = 1 mm exceeds that with 0.5 mm (a 4× smaller stretch) by 7e-6 relative, so the stretch adds
+// ≈ 9e-6 — a floor under the 64-cell errors (4e-5 to 4e-4), below what is asserted: the inextensible elastica
+// is the reference to that order. (Thinner is costlier: 118 Newton iterations at 0.5 mm against 70.)
 struct StripResult {
   double tip_deflection;  // mean downward displacement of the tip vertices (rest x = L) over L
   double tip_abscissa;    // their mean x over L
@@ -594,42 +596,46 @@ StripResult hang_strip(const char* model, const std::string& pattern, int n, dou
 
 const std::vector<std::string> kStripMeshes = {"regular", "alternating", "criss-cross", "jittered", "unstructured"};
 
-// The tip deflection w(L)/L (α = 5) or the chord angle atan(w/x) in degrees (α = 8, Peirce) on every mesh, n cells
-// along the length (n/8 across). Asserted on the rectangle patterns: the error falls by at least 2^1.5 per halving
-// (measured 3.9–4.8 on regular, alternating and jittered; criss-cross converges faster still, 11–16, from a stiffer
-// coarse mesh), and at the finest n it is below 2^1.5 · 1e-3 / 2^(log2(64/n)·1.5) — the 0.1 % at 64 cells that the
-// asserted order then guarantees (equal to 0.1 % when n = 64). On the unstructured strips (8 cells across, the mesh
-// redrawn at each size) the error is at the 1e-4 level where the draw dominates and need not fall: asserted below
-// 0.1 % at every n >= 32.
-void heavy_strip(const char* model, double alpha, bool chord_angle, const std::vector<int>& sizes) {
+double chord_angle_degrees(double deflection, double abscissa) { return std::atan2(deflection, abscissa) * 180.0 / kPi; }
+
+// The strip of `hang_strip` on every mesh, n cells along the length (n/8 across), against the heavy elastica of
+// parameter α: the tip deflection w(L)/L and the chord angle atan(w/x) from the clamp to the tip (Peirce's
+// quantity). Asserted for w/L on the rectangle patterns: the error falls by at least 2^1.5 per halving (measured
+// 3.4–4.2 on regular, alternating and jittered; criss-cross faster still, 16–100, from a stiffer coarse mesh), and
+// at the finest n it is below 1e-3·(64/n)^1.5 — the 0.1 % at 64 cells that the asserted order then guarantees
+// (exactly 0.1 % when n = 64). On the unstructured strips (8 cells across, the mesh redrawn at each size) the error
+// is at the 1e-4 level, where the draw dominates, and need not fall: asserted below 0.1 % at every n >= 32. The
+// chord angle's relative error is (sin θ cos θ/θ)(e_w − e_x): the errors of w and x partly cancel, so it is
+// smaller than w's but no clean power of h (measured orders 0.8–4.8): only its size is asserted, as for w.
+void heavy_strip(const char* model, double alpha, const std::vector<int>& sizes) {
   const HeavyElastica reference = solve_heavy_elastica(alpha);
-  const double expected = chord_angle ? std::atan2(reference.tip_deflection, reference.tip_abscissa) * 180.0 / kPi
-                                      : reference.tip_deflection;
-  std::vector<Series> all;
+  std::vector<Series> deflection, chord;
   for (const std::string& pattern : kStripMeshes) {
-    Series s{pattern, expected};
+    Series w{pattern, reference.tip_deflection};
+    Series c{pattern, chord_angle_degrees(reference.tip_deflection, reference.tip_abscissa)};
     for (int n : sizes) {
       const StripResult r = hang_strip(model, pattern, n, alpha);
-      s.add(n, chord_angle ? std::atan2(r.tip_deflection, r.tip_abscissa) * 180.0 / kPi : r.tip_deflection);
+      w.add(n, r.tip_deflection);
+      c.add(n, chord_angle_degrees(r.tip_deflection, r.tip_abscissa));
     }
-    all.push_back(s);
+    deflection.push_back(w);
+    chord.push_back(c);
   }
   std::ostringstream title;
-  title << std::setprecision(10) << model << ", heavy elastica alpha = " << alpha
-        << (chord_angle ? ": chord angle (deg) " : ": w(L)/L ") << expected;
-  INFO(table(title.str(), all));
-  const double finest = sizes.back();
-  const double bound = 1e-3 * std::pow(64.0 / finest, 1.5);
-  for (const Series& s : all) {
-    const double e = std::abs(s.error(s.values.size() - 1));
-    if (s.label == "unstructured") {
-      for (std::size_t i = 0; i < s.values.size(); ++i)
-        if (s.cells[i] >= 32) CHECK(std::abs(s.error(i)) < 1e-3);
-      continue;
+  title << std::setprecision(10) << model << ", heavy elastica alpha = " << alpha << ": ";
+  INFO(table(title.str() + "w(L)/L", deflection));
+  INFO(table(title.str() + "chord angle (deg)", chord));
+  const double bound = 1e-3 * std::pow(64.0 / sizes.back(), 1.5);
+  for (const std::vector<Series>* kind : {&deflection, &chord})
+    for (const Series& s : *kind) {
+      if (s.label == "unstructured") {
+        for (std::size_t i = 0; i < s.values.size(); ++i)
+          if (s.cells[i] >= 32) CHECK(std::abs(s.error(i)) < 1e-3);
+        continue;
+      }
+      if (kind == &deflection) check_second_order(s);
+      CHECK(std::abs(s.error(s.values.size() - 1)) < bound);
     }
-    check_second_order(s);
-    CHECK(e < bound);
-  }
 }
 
 }  // namespace
@@ -638,20 +644,18 @@ TEST_CASE("KL-director: the heavy elastica, a strip clamped by one row bending u
           "[energies][bending][director][plates][slow]") {
   // α = 5: tip at w/L = 0.496, tip slope 40° — the linear theory (α/8 = 0.625) is 26 % off. n = 16, 32 here;
   // 64 cells in the hidden case "... at 64 cells" (measured within 0.1 % on every mesh there).
-  heavy_strip("KL-director-tan", 5.0, false, {16, 32});
+  heavy_strip("KL-director-tan", 5.0, {16, 32});
 }
 
 TEST_CASE("KL-director: Peirce's cantilever, the chord angle at twice the bending length",
           "[energies][bending][director][plates][slow]") {
   // α = 8 (overhang twice the bending length): the chord angle of the heavy elastica, 41.49° (Peirce: 41.5°, see
   // the references' test). Both director forms.
-  heavy_strip("KL-director-tan", 8.0, true, {16, 32});
-  heavy_strip("KL-director-sin", 8.0, true, {16, 32});
+  heavy_strip("KL-director-tan", 8.0, {16, 32});
+  heavy_strip("KL-director-sin", 8.0, {16, 32});
 }
 
 TEST_CASE("KL-director: the heavy elastica and Peirce's cantilever at 64 cells", "[.][director][plates]") {
-  heavy_strip("KL-director-tan", 5.0, false, {16, 32, 64});
-  heavy_strip("KL-director-tan", 8.0, true, {16, 32, 64});
-  heavy_strip("KL-director-sin", 5.0, false, {16, 32, 64});
-  heavy_strip("KL-director-sin", 8.0, true, {16, 32, 64});
+  for (const char* model : {"KL-director-tan", "KL-director-sin"})
+    for (double alpha : {5.0, 8.0}) heavy_strip(model, alpha, {16, 32, 64});
 }
