@@ -11,6 +11,8 @@ if(EXISTS "${test_binary}")
     message(WARNING "${test_binary} [slow] --list-test-names-only failed (${listing_status}): all labelled fast")
     set(slow_names "")
   endif()
+  # Without the listing's last newline: an empty last element makes list(FIND) warn (policy CMP0007) under ctest.
+  string(STRIP "${slow_names}" slow_names)
   string(REPLACE "\n" ";" slow_names "${slow_names}")
   # One label per test: ctest adds to LABELS rather than replacing them.
   foreach(test_name IN LISTS ${test_list})
