@@ -14,9 +14,9 @@
 // "at 64 cells", run by name.
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
-#include <cmath>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -79,15 +79,15 @@ double ss_square_point() {
   return 4.0 / std::pow(kPi, 4) * sum;
 }
 
-// Clamped square by superposition (TWK ch. 6, plates with all edges built in: the simply supported plate plus edge moments cancelling the edge
-// slopes), written in Navier form on [0, a]²: w = Σ W_mn sin(mπx/a) sin(nπy/a), minimise the energy
-// (D/2)∫(Δw)² − work of the load subject to ∂w/∂n = 0 on the four edges (for the symmetric loads here, odd m, n:
-// Σ_n n W_mn = 0 for each m, and the same with m, n exchanged), the multipliers λ_m being the edge moments.
+// Clamped square by superposition (TWK ch. 6, plates with all edges built in: the simply supported plate plus edge
+// moments cancelling the edge slopes), written in Navier form on [0, a]²: w = Σ W_mn sin(mπx/a) sin(nπy/a), minimise
+// the energy (D/2)∫(Δw)² − work of the load subject to ∂w/∂n = 0 on the four edges (for the symmetric loads here, odd
+// m, n: Σ_n n W_mn = 0 for each m, and the same with m, n exchanged), the multipliers λ_m being the edge moments.
 // Stationarity gives W_mn ∝ g_mn (F_mn − λ_m n − λ_n m), g_mn = 1/(m² + n²)², F the load's Navier coefficients,
 // and the constraints the linear system (A_m δ_mk + m k g_mk) λ_k = Σ_n n g_mn F_mn with A_m = Σ_n n² g_mn, whose
 // infinite sums over n are in closed form. The centre deflection is (4/π⁴)[Σ g_mn s_m s_n F_mn −
-// 2 Σ_m λ_m s_m Σ_n s_n n g_mn]. `modes` odd m are kept in the system; the truncation error falls like modes^−4.6 (measured
-// relative changes 3.5e-10, 1.4e-11, 3e-14 from 25 → 50 → 100 → 200 modes): 200 are exact to round-off (the
+// 2 Σ_m λ_m s_m Σ_n s_n n g_mn]. `modes` odd m are kept in the system; the truncation error falls like modes^−4.6
+// (measured relative changes 3.5e-10, 1.4e-11, 3e-14 from 25 → 50 → 100 → 200 modes): 200 are exact to round-off (the
 // references' test compares 100 with 200).
 struct ClampedSquare {
   double uniform;  // w(centre) = α q a⁴/D
@@ -150,8 +150,8 @@ struct Series {
     out.precision(7);
     for (std::size_t i = 0; i < values.size(); ++i) {
       out << "| " << label << " | " << cells[i] << " | " << values[i] << " | " << reference << " | " << std::showpos
-          << std::scientific
-          << std::setprecision(3) << error(i) << std::noshowpos << std::defaultfloat << std::setprecision(7) << " | ";
+          << std::scientific << std::setprecision(3) << error(i) << std::noshowpos << std::defaultfloat
+          << std::setprecision(7) << " | ";
       if (i > 0) out << std::setprecision(3) << std::log2(ratio(i)) << std::setprecision(7);
       out << " |\n";
     }
@@ -271,8 +271,8 @@ double square_coefficient(const std::string& pattern, int n, const char* model, 
                           double reference) {
   const double d = plate_material().bending_stiffness();
   const double load = kDeflection * d / reference;  // q (a = 1) or P
-  const double w = plate_deflection(unit_square(pattern, n), model, support, point ? 0.0 : load, point ? load : 0.0,
-                                    {0.5, 0.5});
+  const double w =
+      plate_deflection(unit_square(pattern, n), model, support, point ? 0.0 : load, point ? load : 0.0, {0.5, 0.5});
   return w * d / load;
 }
 
@@ -332,8 +332,8 @@ TEST_CASE("KL-director plates: the Kirchhoff references reproduce the published 
   // the method; the point load from the same system is then 0.0056120, where TWK's table has 0.00560 — 0.2 % lower
   // (three digits, from a shorter series); asserted within 0.3 % of it (a sign or factor error would be O(1)).
   const ClampedSquare c100 = clamped_square(100), c200 = clamped_square(200);
-  INFO(std::setprecision(10) << "SS uniform " << ss_square_uniform() << ", SS point " << ss_square_point() << ", clamped uniform "
-                     << c200.uniform << ", clamped point " << c200.point);
+  INFO(std::setprecision(10) << "SS uniform " << ss_square_uniform() << ", SS point " << ss_square_point()
+                             << ", clamped uniform " << c200.uniform << ", clamped point " << c200.point);
   CHECK(std::abs(c200.uniform - 0.001265319) <= 5e-10);
   CHECK(std::abs(c200.point / 0.00560 - 1.0) <= 3e-3);
   // 100 modes against 200: the same to 1e-12 relative (measured 3e-14).
@@ -366,12 +366,13 @@ void simply_supported_square_uniform(const std::vector<int>& sizes) {
   const double reference = ss_square_uniform();
   std::vector<Series> lattices, irregular;
   for (const std::string& p : kLattices) lattices.push_back(square_series(p, Support::Simple, false, reference, sizes));
-  for (const std::string& p : kIrregular) irregular.push_back(square_series(p, Support::Simple, false, reference, sizes));
+  for (const std::string& p : kIrregular)
+    irregular.push_back(square_series(p, Support::Simple, false, reference, sizes));
   std::vector<Series> all = lattices;
   all.insert(all.end(), irregular.begin(), irregular.end());
   std::ostringstream title;
-  title << std::setprecision(10) << "simply supported square, uniform load, w = alpha q a^4/D, Navier alpha = "
-        << reference;
+  title << std::setprecision(10)
+        << "simply supported square, uniform load, w = alpha q a^4/D, Navier alpha = " << reference;
   INFO(table(title.str(), all));
   for (const Series& s : lattices) check_second_order(s);
   for (const Series& s : irregular) check_falling(s);
@@ -406,7 +407,8 @@ namespace {
 void clamped_square_uniform(const std::vector<int>& sizes) {
   const double reference = clamped_square(200).uniform;
   std::vector<Series> lattices, irregular;
-  for (const std::string& p : kLattices) lattices.push_back(square_series(p, Support::Clamped, false, reference, sizes));
+  for (const std::string& p : kLattices)
+    lattices.push_back(square_series(p, Support::Clamped, false, reference, sizes));
   for (const std::string& p : kIrregular)
     irregular.push_back(square_series(p, Support::Clamped, false, reference, sizes));
   std::vector<Series> all = lattices;
@@ -460,8 +462,8 @@ void square_point_load(Support support, const std::vector<int>& sizes) {
   std::vector<Series> all = lattices;
   all.insert(all.end(), irregular.begin(), irregular.end());
   std::ostringstream title;
-  title << std::setprecision(10) << to_string(support) << " square, central point load, w = beta P a^2/D, beta = "
-        << reference;
+  title << std::setprecision(10) << to_string(support)
+        << " square, central point load, w = beta P a^2/D, beta = " << reference;
   INFO(table(title.str(), all));
   for (const Series& s : lattices) check_second_order(s);
   for (const Series& s : irregular) check_falling(s);
@@ -497,12 +499,15 @@ void circular_plates(const std::vector<int>& rings) {
         all.push_back(s);
       }
     }
-  INFO(table("circular plates (a = 1 m, nu = 0.3), w(0) = alpha q a^4/D or beta P a^2/D; cells = cells along the "
-             "radius",
-             all));
+  INFO(
+      table("circular plates (a = 1 m, nu = 0.3), w(0) = alpha q a^4/D or beta P a^2/D; cells = cells along the "
+            "radius",
+            all));
   for (const Series& s : all) {
-    if (s.label.rfind("disk", 0) == 0) check_second_order(s);
-    else check_falling(s);
+    if (s.label.rfind("disk", 0) == 0)
+      check_second_order(s);
+    else
+      check_falling(s);
   }
   // No Babuška paradox: the simple support of the inscribed polygons converges to the circle's simple support,
   // not to the limit of polygonal plates with w = 0 on straight edges (the Navier condition Δw = 0, i.e. the
@@ -551,10 +556,9 @@ StripResult hang_strip(const char* model, const std::string& pattern, int n, dou
   material.poisson_ratio = 0.0;
   material.thickness = 1e-3;
   material.areal_density = alpha * material.bending_stiffness() / (9.81 * std::pow(length, 3));  // g of `gravity`
-  const TriangleMesh mesh = pattern == "unstructured"
-                                ? make_unstructured_rectangle(length, width, length / n, 3)
-                                : make_rectangle(length, width, n, std::max(2, n / 8), pattern_from_string(pattern),
-                                                 0.25, 7);
+  const TriangleMesh mesh = pattern == "unstructured" ? make_unstructured_rectangle(length, width, length / n, 3)
+                                                      : make_rectangle(length, width, n, std::max(2, n / 8),
+                                                                       pattern_from_string(pattern), 0.25, 7);
   const MeshTopology topology = build_topology(mesh.F, mesh.num_vertices());
   std::vector<int> held, clamped, tip;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
@@ -597,7 +601,9 @@ StripResult hang_strip(const char* model, const std::string& pattern, int n, dou
 
 const std::vector<std::string> kStripMeshes = {"regular", "alternating", "criss-cross", "jittered", "unstructured"};
 
-double chord_angle_degrees(double deflection, double abscissa) { return std::atan2(deflection, abscissa) * 180.0 / kPi; }
+double chord_angle_degrees(double deflection, double abscissa) {
+  return std::atan2(deflection, abscissa) * 180.0 / kPi;
+}
 
 // The strip of `hang_strip` on every mesh, n cells along the length (n/8 across), against the heavy elastica of
 // parameter α: the tip deflection w(L)/L and the chord angle atan(w/x) from the clamp to the tip (Peirce's
