@@ -20,6 +20,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -132,8 +133,10 @@ double circular_point(bool clamped, double nu) { return clamped ? 1.0 / (16 * kP
 
 // A quantity on a sequence of meshes, each twice as fine as the last, against its reference.
 struct Series {
+  Series(std::string name, double expected) : label(std::move(name)), reference(expected) {}
+
   std::string label;
-  double reference = 0.0;
+  double reference;
   std::vector<int> cells;
   std::vector<double> values;
 
