@@ -124,6 +124,13 @@ struct InitialStateSpec {
   /// to follow one equilibrium branch under mesh refinement instead of whichever one a random start falls into.
   int perturbation_mode = 0;
   unsigned seed = 1;  ///< the random generator's seed (perturbation_mode 0 only)
+  /// Nested iteration (static solves): the scene is first solved on each of these meshes in turn, coarsest first
+  /// — the first from the start above, with the scene's load steps; each next one, and finally the scene's own
+  /// mesh, from the previous drape transferred (as `transfer_*`) with the whole load at once. Each is the scene's
+  /// `mesh` object with the members of one `initial_state.nested` entry replaced (e.g. {"rings": 8}). The
+  /// levels' results are written to nested/level<k>/ of the output and summarised in result.json, with a
+  /// Richardson extrapolation of the Cusick drape coefficient when there are three or more meshes. Empty: none.
+  std::vector<MeshSpec> nested_meshes;
 };
 
 struct StaticSpec {

@@ -370,6 +370,18 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
     scene.initial_state.perturbation = i->number("perturbation", 0.0, 0.0, kInf);
     scene.initial_state.perturbation_mode = i->integer("perturbation_mode", 0, 0, 1000);
     scene.initial_state.seed = static_cast<unsigned>(i->integer("seed", 1, 0, kMaxInt));  // mt19937 seed
+    const std::vector<JsonObject> nested = i->objects("nested");
+    for (std::size_t k = 0; k < nested.size(); ++k) {
+      // The level's mesh: the scene's mesh object with this entry's members replaced, read like the mesh itself.
+      nlohmann::json level = document.at("mesh");
+      level.merge_patch(document.at("initial_state").at("nested").at(k));
+      scene.initial_state.nested_meshes.push_back(
+          read_mesh(JsonObject(level, detail::concat("initial_state.nested[", k, "]")), base_directory));
+    }
+    if (!nested.empty() && (!scene.initial_state.positions_obj.empty() ||
+                            !scene.initial_state.transfer_rest_obj.empty()))
+      i->fail("nested", "cannot be given together with positions_obj or transfer (the nested levels set the start "
+                        "of the scene's mesh); keep one");
     i->finish();
   }
   auto solver = root.object("solver");
@@ -387,6 +399,19 @@ Scene parse_scene(const nlohmann::json& document, const std::string& base_direct
   else
     scene.static_solve = solver ? read_static(*solver) : StaticSpec{};
   if (auto o = root.object("outputs")) scene.outputs = read_outputs(*o);
+  if (!scene.initial_state.nested_meshes.empty()) {
+    if (scene.dynamics)
+      root.fail("initial_state", "nested: nested iteration is for static solves (\"solver\"); a scene with an "
+                                 "\"integrator\" starts from one state");
+    const auto by_index = [](const ConstraintSpec::Support& s) {
+      return s.region == ConstraintSpec::Support::Region::Vertices;
+    };
+    if (!scene.constraints.pins.empty() || std::ranges::any_of(scene.constraints.supports, by_index) ||
+        !scene.loads.point_loads.empty())
+      root.fail("initial_state", "nested: constraints.pins, supports by \"vertices\" and point loads name vertices "
+                                 "of one mesh, and the nested levels are other meshes; select supports by region "
+                                 "(boundary, circle, box) instead");
+  }
   root.finish();
   return scene;
 }

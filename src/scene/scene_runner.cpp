@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include <bendlab/common/error.hpp>
+#include <bendlab/common/richardson.hpp>
 #include <bendlab/mesh/curvature.hpp>
 #include <bendlab/mesh/face_areas.hpp>
 #include <bendlab/mesh/obj_io.hpp>
@@ -461,6 +462,93 @@ nlohmann::json run_into(const Scene& scene, const std::string& dir, std::ostream
   write_text_file(dir + "result.json", result.dump(2) + "\n");
   return result;
 }
+
+// What result.json says of one level of nested iteration.
+nlohmann::json level_summary(const nlohmann::json& r, const std::string& directory) {
+  nlohmann::json s{{"directory", directory},
+                   {"vertices", r.at("vertices")},
+                   {"mean_edge_length_m", r.at("mean_edge_length_m")},
+                   {"status", r.at("status")},
+                   {"seconds", r.at("seconds")}};
+  if (r.contains("solver")) s["newton_iterations"] = r["solver"].value("iterations", 0);
+  if (r.contains("cusick")) s["drape_coefficient"] = r["cusick"]["drape_coefficient"], s["nodes"] = r["cusick"]["nodes"];
+  return s;
+}
+
+// The Cusick drape coefficient of the three finest meshes, extrapolated (h: each mesh's mean rest edge).
+nlohmann::json extrapolated_drape_coefficient(const nlohmann::json& levels) {
+  const std::size_t n = levels.size();
+  const auto h = [&](std::size_t k) { return levels[k]["mean_edge_length_m"].get<double>(); };
+  const auto f = [&](std::size_t k) { return levels[k]["drape_coefficient"].get<double>(); };
+  const std::optional<RichardsonFit> fit = richardson_fit(h(n - 3), f(n - 3), h(n - 2), f(n - 2), h(n - 1), f(n - 1));
+  if (!fit)
+    return {{"note", "the last two changes of DC differ in sign or the sizes do not fall: no order can be fitted"}};
+  // An observed order far from the discretisation's (2 for the shells here, 1 where a boundary layer is
+  // under-resolved) means the meshes are not yet in the asymptotic range, and the fit's band would mislead.
+  if (fit->order < 0.5 || fit->order > 4.0)
+    return {{"note", detail::concat("observed order ", fit->order, " outside [0.5, 4]: the meshes are not in the "
+                                    "asymptotic range, no extrapolation")}};
+  return {{"drape_coefficient", fit->value},
+          {"order", fit->order},
+          {"grid_convergence_index", fit->gci},
+          {"definition", "Richardson extrapolation f(h) = f_inf + C h^p through the three finest meshes (h: mean "
+                         "rest edge), p observed; the index is Roache's 1.25 |f3 - f2| / ((h2/h3)^p - 1), the error "
+                         "band of the finest mesh's DC"}};
+}
+
+// Nested iteration (InitialStateSpec::nested_meshes): each level solved in nested/level<k>/ from the previous
+// one's drape, then the scene's own mesh in `dir`, whose result.json gains the levels and, for a Cusick output
+// over three or more meshes, the extrapolated drape coefficient. A level that does not converge ends the run
+// with its status: its drape is no start for the next mesh.
+nlohmann::json run_nested(const Scene& scene, const std::string& dir, std::ostream& log, Clock::time_point t0) {
+  const std::vector<MeshSpec>& meshes = scene.initial_state.nested_meshes;
+  nlohmann::json levels = nlohmann::json::array();
+  std::string previous;
+  for (std::size_t k = 0; k <= meshes.size(); ++k) {
+    const bool last = k == meshes.size();
+    Scene level = scene;
+    level.initial_state.nested_meshes.clear();
+    std::string level_dir = dir;
+    if (!last) {
+      level.mesh = meshes[k];
+      level.outputs.obj = true;  // the next level starts from its rest.obj and final.obj
+      level.outputs.vtk = false;
+      level_dir = detail::concat(dir, "nested/level", k, "/");
+      std::filesystem::create_directories(level_dir);
+    }
+    if (k > 0) {
+      level.initial_state = InitialStateSpec{};
+      level.initial_state.transfer_rest_obj = previous + "rest.obj";
+      level.initial_state.transfer_positions_obj = previous + "final.obj";
+      level.static_solve->load_steps = 1;  // the transferred drape carries the whole load
+    }
+    log << "nested iteration, mesh " << k + 1 << " of " << meshes.size() + 1
+        << (last ? " (the scene's)" : "") << (k > 0 ? ", from the previous drape with the whole load" : "") << "\n";
+    nlohmann::json r = run_into(level, level_dir, log, t0);
+    const bool converged = r.at("status") == to_string(SolverStatus::Converged);
+    if (last || !converged) {
+      levels.push_back(level_summary(r, last ? "." : detail::concat("nested/level", k)));
+      r["nested"] = levels;
+      if (!converged && !last)
+        r["message"] = detail::concat("nested level ", k, " (", level_dir, ") ended ", r.at("status").get<std::string>(),
+                                      ": ", r.value("message", ""), "; the scene's mesh was not solved");
+      if (last && scene.outputs.cusick && levels.size() >= 3) {
+        r["cusick"]["extrapolated"] = extrapolated_drape_coefficient(levels);
+        if (r["cusick"]["extrapolated"].contains("drape_coefficient"))
+          log << format("Cusick DC over the meshes, extrapolated: %.4f +- %.4f (observed order %.2f)\n",
+                        r["cusick"]["extrapolated"]["drape_coefficient"].get<double>(),
+                        r["cusick"]["extrapolated"]["grid_convergence_index"].get<double>(),
+                        r["cusick"]["extrapolated"]["order"].get<double>());
+      }
+      write_text_file(dir + "result.json", r.dump(2) + "\n");
+      return r;
+    }
+    levels.push_back(level_summary(r, detail::concat("nested/level", k)));
+    previous = level_dir;
+  }
+  return {};  // not reached: the last level returns
+}
+
 }  // namespace
 
 nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, std::ostream& log) {
@@ -468,7 +556,8 @@ nlohmann::json run_scene(const Scene& scene, const std::string& out_directory, s
   OutputDirectory out(out_directory);
   nlohmann::json result;
   try {
-    result = run_into(scene, out.path(), log, t0);
+    result = scene.initial_state.nested_meshes.empty() ? run_into(scene, out.path(), log, t0)
+                                                        : run_nested(scene, out.path(), log, t0);
   } catch (const std::exception& e) {
     // The run's own files so far, and why it stopped, go to DIR.failed/; DIR keeps the previous result.
     try {

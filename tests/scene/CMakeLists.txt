@@ -4,6 +4,7 @@ bendlab_add_test_binary(test_scene
   cusick.cpp
   shell_course.cpp
   supports.cpp
+  nested.cpp
   faults.cpp
 )
 target_link_libraries(test_scene PRIVATE bendlab_scene)
