@@ -95,7 +95,8 @@ def run(args, model, rings, mode, seed, previous=None, previous_rings=None):
     s = r.get("solver") or {"status": r["status"], "seconds": r["seconds"],
                             "iterations": sum(step["iterations"] for step in r["load_steps"])}
     energy = sum(r["energies_J"].values())
-    lam = r.get("stability", {}).get("eigenvalues_J_per_m2", [float("nan")])[0]
+    # A minimum whose smallest eigenvalues Lanczos could not separate reports none (docs/solvers.md, Stability).
+    lam = (r.get("stability", {}).get("eigenvalues_J_per_m2") or [float("nan")])[0]
     c = r["cusick"]
     return (f"| {model} | {rings} | {start} | {c['drape_coefficient']:.4f} | {c['nodes']} | {energy * 1e3:.5f} | "
             f"{s['status']} {s['iterations']} | {lam:.2g} | {s['seconds']:.1f} |"), run_dir
