@@ -8,7 +8,6 @@ add_executable(bendlab
   bendlab/roll_demo_command.cpp
   bendlab/robustness_command.cpp
   bendlab/curvature_command.cpp
-  bendlab/sheet_command.cpp
   bendlab/run_command.cpp
   bendlab/study_command.cpp
   bendlab/output_files.cpp

@@ -13,6 +13,12 @@ target_link_libraries(bench_assembly PRIVATE bendlab_energies benchmark::benchma
 add_executable(bench_linear_solvers linear_solvers.cpp)
 target_link_libraries(bench_linear_solvers PRIVATE bendlab_solvers benchmark::benchmark_main)
 
+# The static back ends (Newton with each PSD strategy, NLopt, Ceres) on the pinned-sheet drape of
+# examples/scenes/pinned_sheet.json, one solve each (docs/solvers.md, "Drape").
+add_executable(bench_solver_backends solver_backends.cpp)
+target_link_libraries(bench_solver_backends PRIVATE bendlab_scene benchmark::benchmark)
+target_compile_definitions(bench_solver_backends PRIVATE BENDLAB_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes")
+
 # Per-element value / gradient / Hessian / Hessian+PSD (force models: force / force Jacobian) of every model in
 # the registry, one thread, on the sheet of model_sheet.hpp.
 add_executable(bench_models model_elements.cpp)

@@ -34,7 +34,6 @@ Command add_calibrate_command(CLI::App& app);
 Command add_roll_demo_command(CLI::App& app);
 Command add_robustness_command(CLI::App& app);
 Command add_curvature_command(CLI::App& app);
-Command add_sheet_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
 Command add_study_command(CLI::App& app);
 

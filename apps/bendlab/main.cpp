@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
                                          add_check_derivatives_command(app), add_calibrate_command(app),
                                          add_curvature_command(app),
                                          add_roll_demo_command(app), add_robustness_command(app),
-                                         add_sheet_command(app), add_run_command(app),
+                                         add_run_command(app),
                                          add_study_command(app)};
   // CLI11 calls an unknown command a missing one ("A subcommand is required"): name it and list the valid ones.
   if (argc > 1 && argv[1][0] != '-') {

@@ -1,4 +1,4 @@
-// The output directory of the commands that write into one in place (roll, sheet): created with its parents, a
+// The output directory of the commands that write into one in place (roll): created with its parents, a
 // failure being bad input (FileError naming the path and the cause), never an internal filesystem_error.
 #include <filesystem>
 

@@ -463,8 +463,10 @@ def models_unknown_flag():
 
 
 @case
-def sheet_unknown_backend():
-    run(["sheet", "--backend", "nosuch", "--out", "o"], 2, r"solver back end 'nosuch' unknown; valid: newton")
+def run_unknown_backend():
+    s = scene("s.json", solver={"backend": "nosuch"})
+    run(["run", s, "--out", "o"], 2, r"solver\.backend[\s\S]*'nosuch' unknown; valid: newton")
+    check(not exists("o") and not exists("o.failed"), "nothing written for a scene refused when read")
 
 
 def main():
