@@ -2,7 +2,7 @@
 
 #include <tiny_obj_loader.h>
 
-#include <array>
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -53,18 +53,39 @@ bool parse_int(std::string_view token, int& value) {
   return ec == std::errc() && ptr == last && first != last;
 }
 
-// What the strict line scan of an OBJ text finds.
-struct ScannedObj {
-  std::vector<double> xyz;                // 3 per vertex
-  std::vector<int> vertex_line;           // line of each vertex
-  std::vector<std::array<int, 3>> faces;  // 0-based vertex indices (positive ones not yet range-checked)
-  std::vector<int> face_line;             // line of each face
+// tinyobjloader is the parser: it recognises the statements, reads the corner forms v, v/t, v/t/n and v//n,
+// resolves relative indices, checks texture and normal indices, and merges objects and groups. What it does not
+// give comes from one walk over the lines, in its line model (lines end at "\n", "\r\n" or "\r"; a statement is
+// known by its first token), kept because tinyobjloader cannot supply it:
+//  - the line of every `v` and `f` statement: tinyobjloader numbers lines only in its own error messages, and
+//    bendlab's messages name the line of the vertex or face at fault (an index out of range, a degenerate face);
+//  - the coordinates, by std::from_chars: tinyobjloader's number parser is not correctly rounded (measured with
+//    Debian's 2rc10: 1944 of 3000 random 17-digit values came back off by an ulp), which would break the bit-exact
+//    write_obj → read_obj round trip, and it reads a token that is not a number ("abc", "nan") as 0 silently;
+//  - the checks it skips: a `v` line with fewer than 3 numbers (it fills in 0), a face with other than 3 corners
+//    (it drops a 2-corner face with a warning naming no line), a corner index that is not an integer (it reads
+//    "2.5" as 2), vertex index 0 (its message says only "e.g. zero value"), a comment after a statement.
+struct ObjLines {
+  std::vector<double> xyz;   // 3 per vertex, exactly as written
+  std::vector<int> vertex_line;  // line of each `v` statement
+  std::vector<int> face_line;    // line of each `f` statement
 };
 
-// Checks every `v` and `f` line, in the same line model as tinyobjloader: lines end at "\n", "\r\n" or "\r";
-// a statement is recognised by its first token.
-ScannedObj scan_obj(const std::string& text, const std::string& name) {
-  ScannedObj scan;
+// A face corner as OBJ writes it: v, v/t, v/t/n or v//n, each an integer, v nonzero (tinyobjloader checks t and n).
+bool valid_corner(std::string_view token, int& vertex_index) {
+  const std::size_t slash = token.find('/');
+  if (!parse_int(token.substr(0, slash), vertex_index)) return false;
+  if (slash == std::string_view::npos) return true;
+  const std::string_view rest = token.substr(slash + 1);
+  const std::size_t slash2 = rest.find('/');
+  int ignored = 0;
+  if (slash2 == std::string_view::npos) return parse_int(rest, ignored);  // v/t
+  const std::string_view t_part = rest.substr(0, slash2), n_part = rest.substr(slash2 + 1);
+  return (t_part.empty() || parse_int(t_part, ignored)) && parse_int(n_part, ignored);  // v/t/n, v//n
+}
+
+ObjLines check_lines(const std::string& text, const std::string& name) {
+  ObjLines lines;
   int line_number = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
@@ -77,91 +98,58 @@ ScannedObj scan_obj(const std::string& text, const std::string& name) {
     ++line_number;
 
     const auto tokens = split_blanks(line);
-    if (tokens.empty() || tokens[0][0] == '#') continue;
+    if (tokens.empty() || (tokens[0] != "v" && tokens[0] != "f")) continue;
     const auto where = [&]() { return concat(name, ": line ", line_number, ": "); };
-    if (tokens[0] == "v" || tokens[0] == "f")
-      for (const auto& token : tokens)
-        if (token[0] == '#')  // tinyobjloader would read "#" as an index or a coordinate
-          throw FileError(concat(where(), "a comment after a statement is not supported; put comments on lines "
-                                 "of their own (\"", line, "\")"));
+    for (const auto& token : tokens)
+      if (token[0] == '#')
+        throw FileError(concat(where(), "a comment after a statement is not supported; put comments on lines "
+                               "of their own (\"", line, "\")"));
 
     if (tokens[0] == "v") {
       if (tokens.size() < 4)
         throw FileError(concat(where(), "a vertex needs 3 coordinates (v x y z), this line has ", tokens.size() - 1,
                                ": \"", line, "\""));
-      for (std::size_t t = 1; t < tokens.size(); ++t) {
+      for (std::size_t t = 1; t < tokens.size(); ++t) {  // numbers after the third (w, colours): checked, ignored
         double value = 0.0;
         if (!parse_double(tokens[t], value))
           throw FileError(concat(where(), "\"", tokens[t], "\" is not a number (vertex ",
-                                 scan.vertex_line.size(), ", \"", line, "\")"));
-        if (t <= 3) scan.xyz.push_back(value);
+                                 lines.vertex_line.size(), ", \"", line, "\")"));
+        if (t <= 3) lines.xyz.push_back(value);
       }
-      scan.vertex_line.push_back(line_number);
-    } else if (tokens[0] == "f") {
-      const int face = static_cast<int>(scan.faces.size());
-      if (tokens.size() < 4)
-        throw FileError(concat(where(), "a face needs 3 vertex indices (f a b c), this line has ", tokens.size() - 1,
-                               ": \"", line, "\""));
-      if (tokens.size() > 4)
-        throw FileError(concat(where(), "face ", face, " has ", tokens.size() - 1,
-                               " vertices; only triangles are accepted. Polygons are refused, not triangulated, "
-                               "because the choice of diagonals would silently change the hinge set (the bending "
-                               "stencils); triangulate the mesh in your modeller"));
-      std::array<int, 3> corners{};
-      for (int k = 0; k < 3; ++k) {
-        const std::string_view token = tokens[k + 1];
-        // Corner forms: v, v/t, v/t/n, v//n. Only v matters here; t and n must still be integers or empty.
-        const std::size_t slash = token.find('/');
-        int index = 0;
-        if (!parse_int(token.substr(0, slash), index))
-          throw FileError(concat(where(), "\"", token, "\" is not a vertex index (an integer, optionally followed by "
-                                 "/texcoord/normal indices)"));
-        if (slash != std::string_view::npos) {
-          const std::string_view rest = token.substr(slash + 1);
-          const std::size_t slash2 = rest.find('/');
-          const std::string_view t_part = rest.substr(0, slash2);
-          const std::string_view n_part =
-              slash2 == std::string_view::npos ? std::string_view() : rest.substr(slash2 + 1);
-          int ignored = 0;
-          if ((!t_part.empty() && !parse_int(t_part, ignored)) || (!n_part.empty() && !parse_int(n_part, ignored)) ||
-              (slash2 != std::string_view::npos && n_part.empty()))
-            throw FileError(concat(where(), "\"", token, "\" is not a valid face corner (v, v/t, v/t/n or v//n)"));
-        }
-        const int defined = static_cast<int>(scan.vertex_line.size());
-        if (index == 0)
-          throw FileError(concat(where(), "vertex index 0 is invalid; OBJ indices start at 1 (negative ones count "
-                                 "back from the last vertex defined above the line)"));
-        if (index < 0) {
-          if (defined + index < 0)
-            throw FileError(concat(where(), "relative vertex index ", index, " points before the first vertex (",
-                                   defined, " vertices are defined above this line; valid: -1 to -", defined, ")"));
-          corners[k] = defined + index;
-        } else {
-          corners[k] = index - 1;
-        }
-      }
-      scan.faces.push_back(corners);
-      scan.face_line.push_back(line_number);
+      lines.vertex_line.push_back(line_number);
+      continue;
     }
+    const std::size_t face = lines.face_line.size();
+    if (tokens.size() < 4)
+      throw FileError(concat(where(), "a face needs 3 vertex indices (f a b c), this line has ", tokens.size() - 1,
+                             ": \"", line, "\""));
+    if (tokens.size() > 4)
+      throw FileError(concat(where(), "face ", face, " has ", tokens.size() - 1,
+                             " vertices; only triangles are accepted. Polygons are refused, not triangulated, "
+                             "because the choice of diagonals would silently change the hinge set (the bending "
+                             "stencils); triangulate the mesh in your modeller"));
+    for (std::size_t k = 1; k < 4; ++k) {
+      int index = 0;
+      if (!valid_corner(tokens[k], index))
+        throw FileError(concat(where(), "\"", tokens[k], "\" is not a valid face corner (v, v/t, v/t/n or v//n, "
+                               "each an integer)"));
+      if (index == 0)
+        throw FileError(concat(where(), "vertex index 0 is invalid; OBJ indices start at 1 (negative ones count "
+                               "back from the last vertex defined above the line)"));
+    }
+    lines.face_line.push_back(line_number);
   }
-
-  const int num_vertices = static_cast<int>(scan.vertex_line.size());
-  for (std::size_t f = 0; f < scan.faces.size(); ++f)
-    for (const int v : scan.faces[f])
-      if (v >= num_vertices)
-        throw FileError(concat(name, ": line ", scan.face_line[f], ": vertex index ", v + 1,
-                               " is out of range; the file defines ", num_vertices, " vertices (valid: 1 to ",
-                               num_vertices, ", or -1 to -", num_vertices, " counting back)"));
-  if (scan.faces.empty())
-    throw FileError(concat(name, ": contains no faces (", num_vertices,
+  if (lines.face_line.empty())
+    throw FileError(concat(name, ": contains no faces (", lines.vertex_line.size(),
                            " vertices); bendlab needs a triangle mesh (f a b c lines)"));
-  return scan;
+  return lines;
 }
 
-// Parses with tinyobjloader and checks that it agrees with the line scan.
-void cross_check_with_tinyobj(const std::string& text, const std::string& name, const ScannedObj& scan) {
+// The faces as tinyobjloader parses them (0-based vertex indices, relative ones resolved), checked against the
+// vertices the file defines; `lines` supplies the line numbers.
+Faces parse_faces(const std::string& text, const std::string& name, const ObjLines& lines) {
   tinyobj::ObjReaderConfig config;
-  config.triangulate = false;  // polygons must reach us as polygons, to be refused
+  config.triangulate = false;  // a polygon must reach us as a polygon, to be refused
   config.vertex_color = false;
   tinyobj::ObjReader reader;
   if (!reader.ParseFromString(text, std::string(), config)) {
@@ -170,58 +158,69 @@ void cross_check_with_tinyobj(const std::string& text, const std::string& name, 
     throw FileError(concat(name, ": ", message.empty() ? std::string("tinyobjloader could not parse the file")
                                                        : "tinyobjloader: " + message));
   }
-
+  // Both walks see the same statements; a difference is a construct one of them reads differently.
   const std::size_t num_vertices = reader.GetAttrib().vertices.size() / 3;
-  if (num_vertices != scan.vertex_line.size())
-    throw FileError(concat(name, ": tinyobjloader read ", num_vertices, " vertices but the line scan read ",
-                           scan.vertex_line.size(), "; the file has a construct bendlab does not understand"));
-  std::size_t f = 0;
+  std::size_t num_faces = 0;
+  for (const auto& shape : reader.GetShapes()) num_faces += shape.mesh.num_face_vertices.size();
+  if (num_vertices != lines.vertex_line.size() || num_faces != lines.face_line.size())
+    throw FileError(concat(name, ": tinyobjloader read ", num_vertices, " vertices and ", num_faces,
+                           " faces, the line check ", lines.vertex_line.size(), " `v` and ", lines.face_line.size(),
+                           " `f` lines; the file has a construct bendlab does not understand"));
+
+  const int nv = static_cast<int>(num_vertices);
+  Faces faces(static_cast<Eigen::Index>(num_faces), 3);
+  int f = 0;
   for (const auto& shape : reader.GetShapes()) {
     std::size_t offset = 0;
     for (const auto count : shape.mesh.num_face_vertices) {
-      if (f >= scan.faces.size())
-        throw FileError(concat(name, ": tinyobjloader read more faces than the ", scan.faces.size(),
-                               " f lines the line scan found"));
-      if (count != 3)
-        throw FileError(concat(name, ": line ", scan.face_line[f], ": face ", f, " has ", int(count),
+      const int line = lines.face_line[f];
+      if (count != 3)  // the line check allows only 3 corners; kept against a disagreement of the two walks
+        throw FileError(concat(name, ": line ", line, ": face ", f, " has ", int(count),
                                " vertices; only triangles are accepted (polygons are refused, not triangulated)"));
-      for (int k = 0; k < 3; ++k)
-        if (shape.mesh.indices[offset + k].vertex_index != scan.faces[f][k])
-          throw FileError(concat(name, ": line ", scan.face_line[f], ": tinyobjloader and the line scan disagree "
-                                 "about face ", f, "; the file has a construct bendlab does not understand"));
+      for (int k = 0; k < 3; ++k) {
+        const int v = shape.mesh.indices[offset + k].vertex_index;
+        if (v >= nv)  // only a positive index can be too large: a relative one resolves below the count
+          throw FileError(concat(name, ": line ", line, ": vertex index ", v + 1,
+                                 " is out of range; the file defines ", nv, " vertices (valid: 1 to ", nv,
+                                 ", or -1 to -", nv, " counting back)"));
+        if (v < 0) {  // a relative index r resolves to (vertices above the line) + r
+          const int above = static_cast<int>(
+              std::lower_bound(lines.vertex_line.begin(), lines.vertex_line.end(), line) - lines.vertex_line.begin());
+          throw FileError(concat(name, ": line ", line, ": relative vertex index ", v - above,
+                                 " points before the first vertex (", above,
+                                 " vertices are defined above this line; valid: -1 to -", above, ")"));
+        }
+        faces(f, k) = v;
+      }
       offset += count;
       ++f;
     }
   }
-  if (f != scan.faces.size())
-    throw FileError(concat(name, ": tinyobjloader read ", f, " faces but the file has ", scan.faces.size(),
-                           " f lines"));
+  return faces;
 }
 
 }  // namespace
 
 TriangleMesh read_obj_from_string(const std::string& file_text, const std::string& name_for_errors) {
   const std::string& name = name_for_errors;
-  // A byte-order mark would hide the first statement from both parsers, shifting every vertex index.
+  // A byte-order mark would hide the first statement from both walks, shifting every vertex index.
   std::string without_bom;
   if (file_text.rfind("\xEF\xBB\xBF", 0) == 0) without_bom = file_text.substr(3);
   const std::string& text = without_bom.empty() ? file_text : without_bom;
-  const ScannedObj scan = scan_obj(text, name);
-  cross_check_with_tinyobj(text, name, scan);
+  // The line check first: it refuses malformed `v` and `f` lines before tinyobjloader reads them silently.
+  const ObjLines lines = check_lines(text, name);
 
   TriangleMesh mesh;
-  const int nv = static_cast<int>(scan.vertex_line.size()), nf = static_cast<int>(scan.faces.size());
-  mesh.V = Eigen::Map<const Positions>(scan.xyz.data(), nv, 3);
-  mesh.F.resize(nf, 3);
-  for (int f = 0; f < nf; ++f) mesh.F.row(f) << scan.faces[f][0], scan.faces[f][1], scan.faces[f][2];
+  mesh.V = Eigen::Map<const Positions>(lines.xyz.data(), static_cast<Eigen::Index>(lines.vertex_line.size()), 3);
+  mesh.F = parse_faces(text, name, lines);
 
   if (auto problem = find_mesh_problem(mesh)) {
     std::string where;
     for (const int f : problem->faces) where += concat(where.empty() ? "" : ", ", "face ", f, " is line ",
-                                                       scan.face_line[f]);
+                                                       lines.face_line[f]);
     if (problem->vertex >= 0)
       where += concat(where.empty() ? "" : ", ", "vertex ", problem->vertex, " is line ",
-                      scan.vertex_line[problem->vertex]);
+                      lines.vertex_line[problem->vertex]);
     throw MeshError(concat(name, ": ", problem->message, " [faces and vertices are numbered from 0 in file order",
                            where.empty() ? "" : "; ", where, "]"));
   }

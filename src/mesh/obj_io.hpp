@@ -21,18 +21,20 @@ namespace bendlab {
 /// the diagonals become hinges, so a silent choice would change the bending stencils of the model. Triangulate in
 /// your modeller, where the choice is visible.
 ///
-/// tinyobjloader parses the file. Because it tolerates malformed input silently (a non-numeric coordinate
-/// becomes 0, a two-vertex face is dropped, an out-of-range negative index passes through) and because its
-/// number parser is not correctly rounded (about half of all 17-digit values come back one ulp off), every `v`
-/// and `f` line is also checked by a strict line scan, which supplies the exact coordinates (std::from_chars)
-/// and the line numbers for the messages; the two parses are cross-checked.
+/// tinyobjloader parses the file (statements, corner forms, relative indices, texture and normal indices, objects
+/// and groups); the face indices are its. Because it tolerates malformed input silently (a non-numeric coordinate
+/// becomes 0, a two-vertex face is dropped, "2.5" is read as index 2) and its number parser is not correctly
+/// rounded (about two in three 17-digit values come back one ulp off), one walk over the lines before it checks
+/// every `v` and `f` line, supplies the exact coordinates (std::from_chars) and the line numbers for the messages
+/// (obj_io.cpp says what each side does and why).
 ///
 /// Errors:
 ///  - FileError (message starts with the path, and gives the line where there is one): the file cannot be
-///    opened or read, is not a regular file (a directory, device or FIFO), or is larger than kMaxObjBytes; a `v` line with fewer than 3 numbers or a token that is not a number; a face with fewer
-///    than 3 or more than 3 vertices; a vertex index that is 0, not an integer, or out of range; a `#` comment
-///    after a `v` or `f` statement on the same line; a file with no faces; any error tinyobjloader reports
-///    (passed on, with its "line N").
+///    opened or read, is not a regular file (a directory, device or FIFO), or is larger than kMaxObjBytes; a `v`
+///    line with fewer than 3 numbers or a token that is not a number; a face with fewer than 3 or more than 3
+///    vertices; a vertex index that is 0, not an integer, or out of range (the message gives the valid range); a
+///    `#` comment after a `v` or `f` statement on the same line; a file with no faces (an empty file); any error
+///    tinyobjloader reports (passed on, with its "line N": a texture or normal index 0, for one).
 ///  - MeshError (message starts with the path): the mesh read fails `validate_mesh` (degenerate, duplicate or
 ///    non-manifold faces, inconsistent orientation, NaN/Inf coordinates, ...); the message names the faces and
 ///    vertices (numbered from 0 in file order) and the lines they are on.

@@ -66,6 +66,11 @@ TEST_CASE("read_obj: the forms OBJ files come in", "[mesh]") {
     const TriangleMesh m = read_obj_from_string(kTriangle + "f -3 -2 -1\n", "rel.obj");
     REQUIRE(m.F.row(0) == Eigen::RowVector3i(0, 1, 2));
   }
+  SECTION("a relative index counts back from the vertices above its line, not from the file's last vertex") {
+    const TriangleMesh m = read_obj_from_string(kTriangle + "f -3 -2 -1\nv 1 1 0\nf -3 -1 -2\n", "rel2.obj");
+    REQUIRE(m.F.row(0) == Eigen::RowVector3i(0, 1, 2));
+    REQUIRE(m.F.row(1) == Eigen::RowVector3i(1, 3, 2));
+  }
   SECTION("several objects and groups merge into one mesh, faces in file order") {
     const TriangleMesh m = read_obj_from_string("o first\n" + kTriangle + "f 1 2 3\ng second\nv 1 1 0\nusemtl x\n"
                                                                          "f 2 4 3\no third\nv 2 0 0\nf 2 5 4\n",
@@ -126,6 +131,11 @@ TEST_CASE("read_obj: malformed files give FileError with the line", "[mesh]") {
     REQUIRE_THROWS_WITH(read_obj_from_string(kTriangle + "f -1 -2 -4\n", "neg.obj"),
                         Contains("line 4") && Contains("-4") && Contains("-1 to -3"));
   }
+  SECTION("negative index out of range, with vertices defined below the line") {
+    // Relative indices count the 3 vertices above line 4; the fourth, on line 5, does not make -4 valid.
+    REQUIRE_THROWS_WITH(read_obj_from_string(kTriangle + "f -1 -2 -4\nv 1 1 0\n", "neg2.obj"),
+                        Contains("line 4") && Contains("-4") && Contains("-1 to -3"));
+  }
   SECTION("positive index out of range") {
     REQUIRE_THROWS_WITH(read_obj_from_string(kTriangle + "\nf 1 2 9\n", "pos.obj"),
                         Contains("line 5") && Contains("index 9") && Contains("1 to 3"));
@@ -147,6 +157,9 @@ TEST_CASE("read_obj: malformed files give FileError with the line", "[mesh]") {
   SECTION("malformed corner") {
     REQUIRE_THROWS_WITH(read_obj_from_string(kTriangle + "f 1/x 2 3\n", "corner.obj"),
                         Contains("line 4") && Contains("1/x"));
+    for (const char* corner : {"1/", "1/1/", "1//", "1/1/1/1", "/1", "1.0"})
+      REQUIRE_THROWS_WITH(read_obj_from_string(kTriangle + "vt 0 0\nvn 0 0 1\nf " + corner + " 2 3\n", "c.obj"),
+                          Contains("line 6") && Contains(std::string("\"") + corner + "\" is not a valid face corner"));
   }
   SECTION("texture index 0, reported by tinyobjloader with its line") {
     REQUIRE_THROWS_WITH(read_obj_from_string("vt 0 0\n" + kTriangle + "f 1/0 2/1 3/1\n", "vt.obj"),
