@@ -64,8 +64,20 @@ HingeState hinge_state(const std::array<int, 4>& h, const Eigen::VectorXd& x, co
 //   stvk: hĀ[λ/2 (tr G)² + μ tr G²], G = ½(C − I) in the rest metric: C = Ḡ⁻¹g with Ḡ, g the rest and current
 //         Gram matrices of the edge vectors from vertex 0 (frame free, so no Dm⁻¹ of the model is needed);
 //   BW98: ½k(θ − θ̄)², k = 2D/√3;  GH+03: k_B·3|ē|²/(Ā0 + Ā1)·(θ − θ̄)², k_B = D/6 (docs/models.md).
+// The material constants too are written out from E, ν, h, not taken from Material (the code under test reads them
+// from there): plane-stress λ = Eν/(1 − ν²), μ = E/(2(1 + ν)) (docs/design.md, "Calibration and conventions"), and
+// D = E h³/(12(1 − ν²)).
+double plane_stress_lambda(const Material& m) {
+  return m.youngs_modulus * m.poisson_ratio / (1.0 - m.poisson_ratio * m.poisson_ratio);
+}
+double shear_modulus(const Material& m) { return m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio)); }
+double plate_stiffness(const Material& m) {
+  return m.youngs_modulus * std::pow(m.thickness, 3) / (12.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
+}
+
 double stvk_reference(const TriangleMesh& mesh, const Material& m, const Eigen::VectorXd& x) {
   const Eigen::VectorXd rest = as_dof_vector(mesh.V);
+  const double lambda = plane_stress_lambda(m), mu = shear_modulus(m);
   double sum = 0.0;
   for (int f = 0; f < mesh.F.rows(); ++f) {
     auto edges = [&](const Eigen::VectorXd& v) {
@@ -78,7 +90,7 @@ double stvk_reference(const TriangleMesh& mesh, const Material& m, const Eigen::
     const Eigen::Matrix2d c = (dr.transpose() * dr).inverse() * (dx.transpose() * dx);
     const Eigen::Matrix2d g = 0.5 * (c - Eigen::Matrix2d::Identity());  // similar to G: same invariants
     const double area = 0.5 * dr.col(0).cross(dr.col(1)).norm();
-    sum += m.thickness * area * (0.5 * m.lame_lambda() * g.trace() * g.trace() + m.lame_mu() * (g * g).trace());
+    sum += m.thickness * area * (0.5 * lambda * g.trace() * g.trace() + mu * (g * g).trace());
   }
   return sum;
 }
@@ -102,8 +114,8 @@ TEST_CASE("Residual energies: the sum of squares equals the energy as the papers
     for (const auto& h : hinge_stencils(d.p.topology)) {
       const HingeState s = hinge_state(h, d.x, d.p.rest());
       const double dtheta = s.theta - s.rest_theta;  // |θ| < π here: no wrap
-      reference += id == "BW98" ? 0.5 * (2.0 * m.bending_stiffness() / std::sqrt(3.0)) * dtheta * dtheta
-                                : m.bending_stiffness() / 6.0 * 3.0 * s.edge_length * s.edge_length /
+      reference += id == "BW98" ? 0.5 * (2.0 * plate_stiffness(m) / std::sqrt(3.0)) * dtheta * dtheta
+                                : plate_stiffness(m) / 6.0 * 3.0 * s.edge_length * s.edge_length /
                                       (s.area0 + s.area1) * dtheta * dtheta;
     }
   }

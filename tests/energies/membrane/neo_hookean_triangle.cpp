@@ -53,7 +53,10 @@ TEST_CASE("neohookean: uniaxial and equibiaxial stretch match the continuum ener
   Eigen::VectorXd rest(9);
   rest << 0, 0, 0, 0.02, 0, 0, 0.005, 0.015, 0;
   const double area = 0.5 * 0.02 * 0.015;
-  const double lambda = m.lame_lambda(), mu = m.lame_mu();
+  // Plane-stress λ = Eν/(1 − ν²), μ = E/(2(1 + ν)), written out from E and ν (the model's documented constants,
+  // docs/design.md "Calibration and conventions"), not taken from Material::lame_lambda/lame_mu.
+  const double E = m.youngs_modulus, nu = m.poisson_ratio;
+  const double lambda = E * nu / (1.0 - nu * nu), mu = E / (2.0 * (1.0 + nu));
   const Objective objective = neo_hookean(rest);
   for (double s : {0.5, 0.9, 1.01, 1.2, 3.0}) {
     Eigen::VectorXd uniaxial = rest, biaxial = rest;

@@ -43,7 +43,14 @@ TEST_CASE("stvk: rigid-motion invariance", "[energies][membrane]") {
 TEST_CASE("stvk: uniaxial and equibiaxial stretch match the continuum energy", "[energies][membrane]") {
   // Analytic: stretching the rest triangle by s along one in-plane direction gives G = diag((s²−1)/2, 0), so
   // W = h·Ā·(λ/2 + μ)·((s²−1)/2)²; equibiaxial stretch gives G = ((s²−1)/2) I and W = h·Ā·(2λ + 2μ)·((s²−1)/2)².
+  // λ and μ are written out here from E and ν — the plane-stress constants the model is documented to use
+  // (docs/design.md, "Calibration and conventions"; Material::lame_lambda/lame_mu, material.hpp) — not taken from
+  // the code under test, so a model with the 3-D λ = Eν/((1 + ν)(1 − 2ν)) (1.75× larger at ν = 0.3) would fail.
   const Material m = cloth();
+  const double E = m.youngs_modulus, nu = m.poisson_ratio;
+  const double lambda = E * nu / (1.0 - nu * nu), mu = E / (2.0 * (1.0 + nu));
+  REQUIRE(lambda == Approx(659340.65934065934).epsilon(1e-15));  // E = 2 MPa, ν = 0.3: 6e5/0.91
+  REQUIRE(mu == Approx(769230.76923076923).epsilon(1e-15));      // 2e6/2.6
   const auto params = StVKTriangle::Params::from(m);
   Eigen::VectorXd rest(9);
   rest << 0, 0, 0, 0.02, 0, 0, 0.005, 0.015, 0;
@@ -59,9 +66,9 @@ TEST_CASE("stvk: uniaxial and equibiaxial stretch match the continuum energy", "
     }
     // Relative 1e-12: both sides are short closed-form expressions in double.
     CHECK(objective.value(uniaxial) ==
-          Approx(m.thickness * area * (0.5 * m.lame_lambda() + m.lame_mu()) * g * g).epsilon(1e-12));
+          Approx(m.thickness * area * (0.5 * lambda + mu) * g * g).epsilon(1e-12));
     CHECK(objective.value(biaxial) ==
-          Approx(m.thickness * area * (2.0 * m.lame_lambda() + 2.0 * m.lame_mu()) * g * g).epsilon(1e-12));
+          Approx(m.thickness * area * (2.0 * lambda + 2.0 * mu) * g * g).epsilon(1e-12));
   }
 }
 
