@@ -24,6 +24,7 @@ bendlab_add_test_binary(test_energies
   external/gravity.cpp
   external/obstacles.cpp
   robustness.cpp
+  unit_scale.cpp
   core/material.cpp
 )
 target_link_libraries(test_energies PRIVATE bendlab_energies)
