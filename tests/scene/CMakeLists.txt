@@ -2,6 +2,7 @@ bendlab_add_test_binary(test_scene
   drape_metrics.cpp
   scene_parser.cpp
   cusick.cpp
+  examples.cpp
   shell_course.cpp
   supports.cpp
   faults.cpp

@@ -1,8 +1,8 @@
-// The Cusick drape and the example scenes, run end to end at small sizes.
+// The Cusick drape, clamp motion and load stepping, run end to end at small sizes (the example scenes, each with
+// an asserted result: examples.cpp).
 #include <cmath>
 #include <filesystem>
 #include <sstream>
-#include <variant>
 
 #include <catch2/catch.hpp>
 
@@ -58,24 +58,6 @@ nlohmann::json run(const Scene& s, const std::string& name) {
   return r;
 }
 }  // namespace
-
-TEST_CASE("Every example scene parses, and runs at a small size", "[scene][examples][slow]") {
-  int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
-    if (entry.path().extension() != ".json") continue;
-    Scene s = read_scene(entry.path().string());
-    s.mesh.rings = std::min(s.mesh.rings, 10);
-    if (s.mesh.kind == MeshSpec::Kind::Annulus) s.mesh.segments = std::min(s.mesh.segments, 96);
-    s.mesh.nx = std::min(s.mesh.nx, 8), s.mesh.ny = std::min(s.mesh.ny, 8);
-    for (int& pin : s.constraints.pins) pin = std::min(pin, 8);  // the corner pins of a 20-cell edge → 8 cells
-    if (s.dynamics) s.dynamics->frames = std::min(s.dynamics->frames, 5);
-    INFO(entry.path().string());
-    const nlohmann::json r = run(s, entry.path().stem().string());
-    CHECK(std::isfinite(r["energies_J"]["dead_loads"].get<double>()));
-    ++count;
-  }
-  CHECK(count >= 3);
-}
 
 TEST_CASE("Cusick drape: the drape coefficient falls as the bending rigidity falls", "[scene][cusick][slow]") {
   // Four rigidities around the measured knits of Wang et al. 2011 (3.6e-6 to 3.1e-5 N m as B = ke/4, docs/scenes.md).
@@ -260,42 +242,4 @@ TEST_CASE("Load stepping: result.json's solver holds the totals over the steps",
   CHECK(r["solver"]["status"].get<std::string>() == "converged");
   CHECK(r["solver"]["seconds"].get<double>() > 0.0);
   CHECK(r["solver"]["linear_solver_seconds"].get<double>() <= r["solver"]["seconds"].get<double>());
-}
-
-TEST_CASE("Obstacle example scenes: NLopt and Ceres end above the obstacle, never through it", "[scene][contact]") {
-  // The table-corner and sphere-drape scenes at 8 × 8 cells, solved by the gradient back ends, which take no step
-  // bound: their evaluator refuses a trial whose path crosses the obstacle (free_dof_evaluator.hpp). The sheets
-  // start flat above the obstacle, so a vertex that ends under it (below the table top within its footprint, or
-  // below the sphere's centre within its shadow) went through it. Asserted: none does, and none is inside
-  // (signed distance > 0). Convergence is not asserted: 300 iterations (a few seconds) is not enough for these
-  // back ends on contact (docs/scenes.md, "obstacles"), and the property holds for every state they return.
-  // Measured: at this size the test also passes with the crossing check disabled — it guards the example scenes;
-  // the test that fails without the check is "contact: the line search never steps through an obstacle".
-  const std::string backend = GENERATE(std::string("nlopt-lbfgs"), std::string("ceres-lbfgs"));
-  const std::string name = GENERATE(std::string("table_corner"), std::string("sphere_drape"));
-  Scene s = read_scene(kExamples + name + ".json");
-  s.mesh.nx = s.mesh.ny = 8;
-  for (int& pin : s.constraints.pins) pin = std::min(pin, 8);  // the table corner's pin 0; the sphere has none
-  s.static_solve->solver.backend = solver_backend_from_string(backend);
-  s.static_solve->solver.max_iterations = 300;
-  s.static_solve->stability = false;
-  REQUIRE(s.obstacles.size() == 1);
-  const Obstacle& obstacle = s.obstacles[0].obstacle;
-  const auto under = [&](const Eigen::Vector3d& x) {
-    if (const auto* box = std::get_if<BoxObstacle>(&obstacle))
-      return x.x() > box->min.x() && x.x() < box->max.x() && x.y() > box->min.y() && x.y() < box->max.y() &&
-             x.z() < box->max.z();
-    const auto& ball = std::get<SphereObstacle>(obstacle);
-    return (x - ball.centre).head<2>().norm() < ball.radius && x.z() < ball.centre.z();
-  };
-  INFO(backend << " on " << name);
-  // An unconverged run's files are in DIR.failed (docs/scenes.md, "Where the files go"): read them where it says.
-  const nlohmann::json r = run(s, "obstacle_" + backend + "_" + name);
-  const TriangleMesh final_state = read_obj(r["output_directory"].get<std::string>() + "/final.obj");
-  for (int v = 0; v < final_state.num_vertices(); ++v) {
-    const Eigen::Vector3d x = final_state.V.row(v).transpose();
-    INFO("vertex " << v << " at " << x.transpose());
-    CHECK(signed_distance<double>(obstacle, Vec3<double>(x)) > 0.0);
-    CHECK_FALSE(under(x));
-  }
 }
