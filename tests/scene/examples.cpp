@@ -277,8 +277,8 @@ TEST_CASE("Obstacle example scenes: NLopt and Ceres end above the obstacle, neve
   // below the ball, within the middle of its shadow) went through it. Asserted: none does, and none is inside
   // (signed distance > 0). Convergence is not asserted: 300 iterations (a few seconds) is not enough for these
   // back ends on contact (docs/scenes.md, "obstacles"), and the property holds for every state they return.
-  // Measured: at this size the test also passes with the crossing check disabled — it guards the example scenes;
-  // the test that fails without the check is "contact: the line search never steps through an obstacle".
+  // At this size the scenes' obstacles are too thick for a trial step to jump: this test passes with the crossing
+  // check disabled too; the next one does not.
   const std::string backend = GENERATE(std::string("nlopt-lbfgs"), std::string("ceres-lbfgs"));
   const std::string name = GENERATE(std::string("table_corner"), std::string("sphere_drape"));
   Scene s = example(name);
@@ -307,4 +307,40 @@ TEST_CASE("Obstacle example scenes: NLopt and Ceres end above the obstacle, neve
     CHECK(signed_distance<double>(obstacle, Vec3<double>(x)) > 0.0);
     CHECK_FALSE(under(x));
   }
+}
+
+TEST_CASE("Obstacle example scene: a heavy mat on a thin plate does not tunnel through it under NLopt or Ceres",
+          "[scene][contact]") {
+  // The table-corner scene with its table top a 2 mm plate (z from −4 to −2 mm) and the sheet a heavy mat
+  // (ρ_A = 20 kg/m², 100× the cloth: a rubber mat), 8 × 8 cells, solved by the gradient back ends. Their trial
+  // steps grow with the load, and the barrier (κ ∝ m g d̂) is zero beyond d̂: a trial that moves the part over
+  // the table more than 5 mm down (the 2 mm gap, the 2 mm plate, d̂ = 1 mm) lands under the plate at a lower
+  // energy, which the barrier alone would accept. Without the crossing check of free_dof_evaluator.hpp both back ends do (measured with the check
+  // disabled: 15 of the 16 vertices that start at least one cell inside the plate's edges — all but the pin — end
+  // 6–25 cm below it, the sheet hanging through the plate from its pin); with it they end on top. Such a vertex
+  // could otherwise reach the underside only by travelling >= 5 cm round the edge, which the pinned sheet does not.
+  const std::string backend = GENERATE(std::string("nlopt-lbfgs"), std::string("ceres-lbfgs"));
+  Scene s = example("table_corner");
+  s.mesh.nx = s.mesh.ny = 8;
+  s.constraints.pins = {0};
+  s.material.areal_density = 20.0;
+  for (EnergySpec& e : s.energies) e.material.areal_density = 20.0;
+  REQUIRE(s.obstacles.size() == 1);
+  auto& plate = std::get<BoxObstacle>(s.obstacles[0].obstacle);
+  plate.min.z() = plate.max.z() - 0.002;
+  s.static_solve->solver.backend = solver_backend_from_string(backend);
+  s.static_solve->solver.max_iterations = 300;
+  s.static_solve->stability = false;
+  INFO(backend);
+  const Run r = run(s, "obstacle_plate_" + backend);
+  CHECK(r.result["solver"]["obstacle_crossings"].get<int>() > 0);  // long trials were proposed and refused
+  const double cell = 0.05;
+  int inside = 0;
+  for (int v = 0; v < r.rest.num_vertices(); ++v) {
+    if (r.rest.V(v, 0) > plate.max.x() - cell + 1e-12 || r.rest.V(v, 1) > plate.max.y() - cell + 1e-12) continue;
+    ++inside;
+    INFO("vertex " << v << " (rest " << r.rest.V.row(v) << ") at " << r.final_state.V.row(v));
+    CHECK(r.final_state.V(v, 2) > plate.min.z());
+  }
+  CHECK(inside == 16);  // the 4 × 4 vertices at x, y <= 0.15 m
 }
