@@ -7,7 +7,7 @@
 //
 //   examples/clamped_strip [--nx 64] [--ny 16] [--bend 0.8 | --twist 0.6 --lift 0.02] [--tolerance 1e-8]
 //                          [--function-tolerance 1e-14] [--log]
-//                          [backend ...]            (default back ends: newton ceres-lm)
+//                          [backend ...]            (default back ends: newton ceres-lm; --help: the options)
 //
 // Geometry: 0.2 m × 0.05 m, nx × ny cells (regular), E = 1 MPa, ν = 0.3, h = 1 mm. Clamps: the first two node
 // columns at rest; the last two turned by `bend` rad about −y (ℓ = free length between the inner clamp columns),
@@ -16,11 +16,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include <bendlab/common/error.hpp>
 #include <bendlab/energies/registry.hpp>
 #include <bendlab/mesh/generators.hpp>
 #include <bendlab/mesh/topology.hpp>
@@ -33,30 +35,36 @@ int main(int argc, char** argv) {
   int nx = 64, ny = 16;
   double bend = 0.0, twist = 0.0, lift = 0.0, tolerance = 1e-8, function_tolerance = 1e-14;
   bool log = false;
-  std::vector<std::string> backends;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::cerr << a << " needs a value\n";
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--nx") nx = std::atoi(next());
-    else if (a == "--ny") ny = std::atoi(next());
-    else if (a == "--bend") bend = std::atof(next());
-    else if (a == "--twist") twist = std::atof(next());
-    else if (a == "--lift") lift = std::atof(next());
-    else if (a == "--tolerance") tolerance = std::atof(next());
-    else if (a == "--function-tolerance") function_tolerance = std::atof(next());
-    else if (a == "--log") log = true;
-    else backends.push_back(a);
-  }
-  if (backends.empty()) backends = {"newton", "ceres-lm"};
-  if (bend != 0.0 && (twist != 0.0 || lift != 0.0)) {
-    std::cerr << "--bend excludes --twist and --lift\n";
-    return 2;
+  std::vector<std::string> backends{"newton", "ceres-lm"};
+  CLI::App app{"A strip clamped at both ends, its right clamp bent (pure bending) or twisted and lifted "
+               "(stretching), solved by each back end from the same start; prints a comparison table"};
+  app.add_option("--nx", nx, "cells along the 0.2 m strip")->check(CLI::Range(1, 4096))->capture_default_str();
+  app.add_option("--ny", ny, "cells across the 0.05 m strip")->check(CLI::Range(1, 4096))->capture_default_str();
+  auto* bend_option = app.add_option("--bend", bend, "turn of the right clamp about -y, rad (default 0.8 without "
+                                                     "--twist and --lift)");
+  auto* twist_option = app.add_option("--twist", twist, "turn of the right clamp about the strip's axis, rad");
+  auto* lift_option = app.add_option("--lift", lift, "lift of the right clamp, m");
+  bend_option->excludes(twist_option)->excludes(lift_option);
+  app.add_option("--tolerance", tolerance, "relative gradient-norm tolerance")->capture_default_str();
+  app.add_option("--function-tolerance", function_tolerance, "relative energy-change tolerance (0: off)")
+      ->capture_default_str();
+  app.add_flag("--log", log, "print every back end's per-iteration log");
+  app.add_option("backends", backends, "back ends to run, the first the reference of |x - x1|")
+      ->check(CLI::Validator(
+          [](std::string& name) {  // solver_backend_from_string knows the names, and lists them when one is wrong
+            try {
+              solver_backend_from_string(name);
+              return std::string();
+            } catch (const ParameterError& e) {
+              return std::string(e.what());
+            }
+          },
+          "BACKEND"))
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // 2: bad input, as the bendlab tool
   }
   if (bend == 0.0 && twist == 0.0 && lift == 0.0) bend = 0.8;
   try {

@@ -5,4 +5,4 @@ add_executable(shell_course shell_course.cpp)
 target_link_libraries(shell_course PRIVATE bendlab_scene)
 # Sze, Liu & Lo (2004) cantilever strip under an end shear force (geometrically nonlinear, load stepping).
 add_executable(sze_cantilever sze_cantilever.cpp)
-target_link_libraries(sze_cantilever PRIVATE bendlab_scene)
+target_link_libraries(sze_cantilever PRIVATE bendlab_scene CLI11::CLI11)

@@ -4,41 +4,72 @@
 // scripts/plot_sze_cantilever.py draws docs/results/sze_cantilever.png from them.
 //
 //   build/bench/studies/sze_cantilever [--models KL-midedge,COS00,GH+03] [--nx 16,32,64] [--slit 4x32,8x64]
-//                                      [--out docs/results]
+//                                      [--out docs/results]      (--help: the options; exit 2 on bad ones)
 //
 // Also the slit annular plate (sze_slit_annulus_path) at each n_radial x n_around of --slit, written to
 // docs/results/sze_slit_annulus.csv ("--slit none" skips it).
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <charconv>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include <bendlab/common/error.hpp>
+#include <bendlab/energies/registry.hpp>
 #include <bendlab/scene/sze_benchmarks.hpp>
 
 using namespace bendlab;
 
 int main(int argc, char** argv) {
-  std::string models = "KL-midedge,COS00,GH+03", resolutions = "16,32,64", slit = "4x32,8x64", out_dir = "docs/results";
-  if (argc % 2 == 0) {
-    std::cerr << "sze_cantilever: options come in pairs (--models LIST, --nx LIST, --out DIR)\n";
+  std::vector<std::string> models{"KL-midedge", "COS00", "GH+03"}, slit{"4x32", "8x64"};
+  std::vector<int> resolutions{16, 32, 64};
+  std::string out_dir = "docs/results";
+  CLI::App app{"Sze, Liu & Lo (2004): the cantilever strip's and the slit annular plate's load paths per bending "
+               "model and mesh, written as CSV (docs/results/README.md)"};
+  app.add_option("--models", models, "bending model ids (comma-separated)")->delimiter(',')->capture_default_str();
+  app.add_option("--nx", resolutions, "cantilever: cells along the strip (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
+  app.add_option("--slit", slit, "slit annulus: N_RADIALxN_AROUND meshes (comma-separated), or none")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--out", out_dir, "directory of the CSV files")->check(CLI::ExistingDirectory)->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // 2: bad input, as the bendlab tool
+  }
+  try {
+    for (const std::string& id : models) find_model(id);
+  } catch (const ParameterError& e) {
+    std::cerr << "sze_cantilever: --models: " << e.what() << "\n";
     return 2;
   }
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string arg = argv[i], value = argv[i + 1];
-    if (arg == "--models") models = value;
-    else if (arg == "--nx") resolutions = value;
-    else if (arg == "--out") out_dir = value;
-    else if (arg == "--slit") slit = value;
-    else {
-      std::cerr << "sze_cantilever: unknown option " << arg << " (valid: --models, --nx, --slit, --out)\n";
+  if (slit == std::vector<std::string>{"none"}) slit.clear();
+  std::vector<std::pair<int, int>> slit_meshes;
+  for (const std::string& mesh : slit) {
+    const auto whole_int = [](std::string_view text, int& value) {
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+      return ec == std::errc() && end == text.data() + text.size() && value >= 1;
+    };
+    const std::size_t x = mesh.find('x');
+    int nr = 0, na = 0;
+    if (x == std::string::npos || !whole_int(std::string_view(mesh).substr(0, x), nr) ||
+        !whole_int(std::string_view(mesh).substr(x + 1), na)) {
+      std::cerr << "sze_cantilever: --slit: '" << mesh << "' is not N_RADIALxN_AROUND with both >= 1 (e.g. 4x32), "
+                << "nor none\n";
       return 2;
     }
+    slit_meshes.emplace_back(nr, na);
   }
   std::ofstream csv(out_dir + "/sze_cantilever.csv");
   if (!csv) {
@@ -55,11 +86,9 @@ int main(int argc, char** argv) {
       ref << "slit-annulus," << 0.8 * r.load_fraction << ',' << r.first << ',' << r.second << '\n';
   }
   try {
-    std::stringstream model_list(models);
-    for (std::string id; std::getline(model_list, id, ',');) {
-      std::stringstream nx_list(resolutions);
-      for (std::string nx; std::getline(nx_list, nx, ',');) {
-        const std::vector<TipPoint> path = sze_cantilever_path(id, std::atoi(nx.c_str()));
+    for (const std::string& id : models) {
+      for (const int nx : resolutions) {
+        const std::vector<TipPoint> path = sze_cantilever_path(id, nx);
         for (const TipPoint& p : path)
           csv << id << ',' << nx << ',' << p.load << ',' << p.minus_u << ',' << p.w << ',' << p.converged << '\n';
         double worst = 0.0;  // largest |computed - reference| along the path, relative to the P_max value
@@ -74,14 +103,12 @@ int main(int argc, char** argv) {
                   << " (ref 3.286), w = " << last.w << " (ref 6.698)\n";
       }
     }
-    if (slit != "none") {
+    if (!slit_meshes.empty()) {
       std::ofstream slit_csv(out_dir + "/sze_slit_annulus.csv");
       slit_csv << "model,n_radial,n_around,load,w_a,w_b,converged\n";
-      std::stringstream model_list2(models);
-      for (std::string id; std::getline(model_list2, id, ',');) {
-        std::stringstream slit_list(slit);
-        for (std::string res; std::getline(slit_list, res, ',');) {
-          const int nr = std::atoi(res.c_str()), na = std::atoi(res.substr(res.find('x') + 1).c_str());
+      for (const std::string& id : models) {
+        for (const auto& [nr, na] : slit_meshes) {
+          const std::string res = std::to_string(nr) + "x" + std::to_string(na);
           const std::vector<SlitPlatePoint> path = sze_slit_annulus_path(id, nr, na);
           double worst = 0.0;
           for (const SlitPlatePoint& p : path) {
