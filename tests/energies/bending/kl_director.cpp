@@ -19,6 +19,7 @@
 #include <bendlab/solvers/time_integrator.hpp>
 
 #include "test_support.hpp"
+#include "bending/director_plate_solve.hpp"
 #include "bending/midedge_fixtures.hpp"
 
 using namespace bendlab;
@@ -315,30 +316,13 @@ TEST_CASE("KL-director: free boundary directors are moment free", "[energies][be
 
 namespace {
 
-// The equilibrium of `stvk` + `KL-director-tan` on the flat `mesh` under a uniform transverse load q (N/m², −z,
-// on the lumped vertex areas), with `held_vertices` held and the boundary edges `clamped_edges` clamped (their
-// directors held at 0): Newton to |g| <= 1e-10 |g0|, required to converge. The full state (positions, directors).
+// The equilibrium of `stvk` + `KL-director-tan` on the flat `mesh` under a uniform transverse load q (N/m², −z),
+// held and clamped as given (director_plate_solve.hpp).
 Eigen::VectorXd solve_clamped_under_load(const TriangleMesh& mesh, const MeshTopology& topology,
                                          const Material& material, const std::vector<int>& held_vertices,
                                          const std::vector<int>& clamped_edges, double q) {
-  const ModelContext context{mesh, topology, material, nullptr, &clamped_edges};
-  const Objective objective = make_objective(context, {"stvk", "KL-director-tan"});
-  const DofLayout& layout = objective.layout();
-  std::vector<int> fixed = vertex_dofs(held_vertices);
-  for (int e : clamped_edges) fixed.push_back(layout.num_position_dofs() + e);
-  const DofMap dofs(layout.num_dofs(), fixed);
-  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.num_dofs());
-  const Eigen::VectorXd area = lumped_masses(mesh, 1.0);  // 3 entries per vertex: its lumped area (m²)
-  for (int v = 0; v < mesh.num_vertices(); ++v) load[3 * v + 2] = -q * area[3 * v];
-  const ObjectiveFunction base(objective);
-  const LoadScaledFunction loaded(base, load);
-  Eigen::VectorXd x = layout.with_zero_scalars(as_dof_vector(mesh.V));
-  SolverOptions options;
-  options.gradient_tolerance = 1e-10;
-  const SolverSummary summary = newton_solve(loaded, dofs, x, options);
-  INFO(summary.report());
-  REQUIRE(summary.converged());
-  return x;
+  return test::solve_director_plate(mesh, topology, material, "KL-director-tan", held_vertices, clamped_edges,
+                                    test::uniform_transverse_load(mesh, q));
 }
 
 // Relative tip-deflection error of a cantilever plate strip (L = 1 m along x, width 0.25 m, n cells along x and

@@ -36,6 +36,8 @@
 #include <bendlab/solvers/time_integrator.hpp>
 #include <bendlab/study/heavy_elastica.hpp>
 
+#include "bending/director_plate_solve.hpp"
+
 using namespace bendlab;
 
 namespace {
@@ -229,33 +231,15 @@ MeshPoint locate(const TriangleMesh& mesh, const Eigen::Vector2d& p) {
 // linear stiffness), required to converge.
 double plate_deflection(const TriangleMesh& mesh, const char* model, Support support, double q, double p,
                         const Eigen::Vector2d& centre) {
-  const Material material = plate_material();
   const MeshTopology topology = build_topology(mesh.F, mesh.num_vertices());
   std::vector<int> held;
   for (int v = 0; v < mesh.num_vertices(); ++v)
     if (topology.is_boundary_vertex[v]) held.push_back(v);
   const std::vector<int> clamped = support == Support::Clamped ? topology.boundary_edges : std::vector<int>{};
-  const ModelContext context{mesh, topology, material, nullptr, &clamped};
-  const Objective objective = make_objective(context, {"stvk", model});
-  const DofLayout& layout = objective.layout();
-  std::vector<int> fixed = vertex_dofs(held);
-  for (int e : clamped) fixed.push_back(layout.num_position_dofs() + e);
-  const DofMap dofs(layout.num_dofs(), fixed);
-
-  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.num_dofs());
-  const Eigen::VectorXd area = lumped_masses(mesh, 1.0);  // 3 entries per vertex: its lumped area (m²)
-  for (int v = 0; v < mesh.num_vertices(); ++v) load[3 * v + 2] = -q * area[3 * v];
+  Eigen::VectorXd load = test::uniform_transverse_load(mesh, q);
   const MeshPoint at = locate(mesh, centre);
   for (int k = 0; k < 3; ++k) load[3 * mesh.F(at.face, k) + 2] -= p * at.weight[k];
-
-  const ObjectiveFunction base(objective);
-  const LoadScaledFunction loaded(base, load);
-  Eigen::VectorXd x = layout.with_zero_scalars(as_dof_vector(mesh.V));
-  SolverOptions options;
-  options.gradient_tolerance = 1e-10;
-  const SolverSummary summary = newton_solve(loaded, dofs, x, options);
-  INFO(summary.report());
-  REQUIRE(summary.converged());
+  const Eigen::VectorXd x = test::solve_director_plate(mesh, topology, plate_material(), model, held, clamped, load);
   double w = 0.0;
   for (int k = 0; k < 3; ++k) w -= at.weight[k] * x[3 * mesh.F(at.face, k) + 2];
   return w;
