@@ -292,7 +292,7 @@ nlohmann::json run_into(const Scene& scene, const std::string& dir, std::ostream
         nlohmann::json steps = nlohmann::json::array();
         so.log = nullptr;  // one line per step
         usable = true;
-        status = "converged";
+        status = to_string(SolverStatus::Converged);
         for (int k = 1; k <= st.load_steps && usable; ++k) {
           const double t = static_cast<double>(k) / st.load_steps;
           for (const auto& c : b.moving_clamps) apply_clamp_motion(c.motion, c.vertices, c.rest_positions, t, x);
