@@ -71,6 +71,12 @@ SolverSummary newton_solve(const EnergyFunction& energy, const DofMap& dofs, Eig
   s.initial_energy = s.final_energy = e;
   s.initial_gradient_norm = s.final_gradient_norm = gf.norm();
   const double gradient_target = std::max(o.gradient_tolerance * s.initial_gradient_norm, o.absolute_gradient_tolerance);
+  // The scales of the round-off stop tests, fixed at the start: the size of the body, max|x0|, and the energy of
+  // the problem, max(|E(x0)|, |g(x0)|·max|x0|). Scales taken from the current iterate would grow with it on an
+  // energy unbounded below — a sheet with nothing to hold it falls, |E| and max|x| grow without bound, and the
+  // relative tests then pass (measured: a sheet 1e10 m down reported converged).
+  const double x_scale = dofs.restrict(x).cwiseAbs().maxCoeff();
+  const double energy_scale = std::max({std::abs(e), s.initial_gradient_norm * x_scale, 1e-300});
   if (o.log) *o.log << IterationRecord::header() << "\n";
   {
     IterationRecord r;
@@ -160,18 +166,17 @@ SolverSummary newton_solve(const EnergyFunction& energy, const DofMap& dofs, Eig
       }
       // Converged when the step or the predicted decrease is below round-off.
       slope = gf.dot(p);
-      const double energy_scale = std::max({std::abs(e), std::abs(s.initial_energy), 1e-300});
-      const double xmax = dofs.restrict(x).cwiseAbs().maxCoeff();
-      if (mu == 0.0 && p.cwiseAbs().maxCoeff() <= o.step_tolerance * xmax) {
+      if (mu == 0.0 && p.cwiseAbs().maxCoeff() <= o.step_tolerance * x_scale) {
         s.status = SolverStatus::Converged;
-        s.message = detail::concat("Newton step max|p| = ", p.cwiseAbs().maxCoeff(), " m <= step_tolerance * max|x| = ",
-                                   o.step_tolerance * xmax, " m (|g| = ", gnorm, ")");
+        s.message = detail::concat("Newton step max|p| = ", p.cwiseAbs().maxCoeff(), " m <= step_tolerance * max|x0| = ",
+                                   o.step_tolerance * x_scale, " m (|g| = ", gnorm, ")");
         stop = true;
         break;
       }
       if (-0.5 * slope <= o.function_tolerance * energy_scale) {
         s.status = SolverStatus::Converged;
-        s.message = detail::concat("predicted decrease ", -0.5 * slope, " J <= function_tolerance * |E| = ",
+        s.message = detail::concat("predicted decrease ", -0.5 * slope,
+                                   " J <= function_tolerance * max(|E0|, |g0| max|x0|) = ",
                                    o.function_tolerance * energy_scale, " J (|g| = ", gnorm, ")");
         stop = true;
         break;

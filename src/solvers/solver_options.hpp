@@ -77,12 +77,13 @@ struct SolverOptions {
   /// equilibrium (warm starts, continuation), where a relative test would demand round-off.
   double absolute_gradient_tolerance = 0.0;
   /// Converged when the energy decrease is below round-off: Newton stops when its predicted decrease
-  /// −½ g_fᵀp ≤ function_tolerance·max(|E(x)|, |E(x0)|); the gradient back ends pass it as their relative
+  /// −½ g_fᵀp ≤ function_tolerance·max(|E(x0)|, ‖g_f(x0)‖·max|x0_i|) — scales of the start, so that an energy
+  /// unbounded below (a sheet nothing holds, falling) cannot pass by growing; the gradient back ends pass it as their relative
   /// function tolerance (|ΔE| ≤ function_tolerance·|E|). Default 1e-14 (≈ 50 ε: below this, energy differences
   /// are noise).
   double function_tolerance = 1e-14;
-  /// Newton only: converged when the (unshifted) Newton step satisfies max|p_i| ≤ step_tolerance·max|x_i| over
-  /// the free DOFs — the positions are then fixed to round-off, even when the gradient's own round-off floor
+  /// Newton only: converged when the (unshifted) Newton step satisfies max|p_i| ≤ step_tolerance·max|x0_i| over
+  /// the free DOFs (x0 the start) — the positions are then fixed to round-off, even when the gradient's own round-off floor
   /// (≈ ε·‖H‖·‖x‖, from stiff membranes) lies above gradient_tolerance·‖g_f(x0)‖. Default 1e-13.
   double step_tolerance = 1e-13;
   /// Each iteration's record is written as one line (IterationRecord::line) to *log when not null.

@@ -17,6 +17,9 @@ foreach(model BHW94 EWS96 EB00 CK02)
   bendlab_cli_test(energy_grid_model_${model} 0 "model ${model}: energy [0-9]"
                    energy --model ${model} --rest ${dir}/grid_rest.obj --mesh ${dir}/grid_bent.obj)
 endforeach()
+# A scene without an equilibrium (a sheet that falls) ends unconverged, exit 1 — never "converged" with exit 0.
+bendlab_cli_test(run_falling_sheet_not_converged 1 "status: (line-search-failed|iteration-limit)"
+                 run ${dir}/falling_sheet.json --out ${out}/falling)
 # The closing line names only the files the scene's `outputs` asked for (here no final.vtk).
 bendlab_cli_test(run_names_written_files 0 "wrote [^\n]*/\\{rest\\.obj, final\\.obj, result\\.json\\}"
                  run ${dir}/clamped_disk_no_vtk.json --out ${out}/no_vtk)
