@@ -9,6 +9,7 @@ add_library(bendlab_mesh
   deformation_transfer.cpp
   delaunay.cpp
   unstructured.cpp
+  unstructured_shells.cpp
 )
 target_link_libraries(bendlab_mesh PUBLIC bendlab_options)
 target_link_libraries(bendlab_mesh PRIVATE tinyobjloader::tinyobjloader_double)

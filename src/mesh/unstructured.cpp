@@ -35,6 +35,7 @@ constexpr double kMaxVertices = 1e8;
 // the distance of a point inside to the outline.
 struct Domain {
   Points2 boundary;
+  std::vector<Eigen::Vector2d> fixed;  // interior points that must be vertices, exactly there
   std::function<double(const Eigen::Vector2d&)> h;
   double h_max;
   double max_points;  // the vertex bound (unstructured_*_vertex_bound): more is a bug
@@ -46,8 +47,8 @@ struct Domain {
 double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 // Bridson's dart throwing with a variable radius r(x) = kPoissonRadius·h(x): points conflict when closer than the
-// mean of their radii. The boundary vertices are the first active points, so the sampling grows inwards from the
-// outline.
+// mean of their radii. The boundary vertices and then the fixed points are the first active points, so the sampling
+// grows inwards from the outline and outwards from the fixed points. Returns the fixed points, then the samples.
 std::vector<Eigen::Vector2d> poisson_interior(const Domain& d, unsigned seed) {
   const double cell = kPoissonRadius * d.h_max;  // >= any conflict distance: a 3 × 3 block of cells suffices
   const int nx = static_cast<int>(std::ceil((d.hi.x() - d.lo.x()) / cell)) + 1;
@@ -85,6 +86,10 @@ std::vector<Eigen::Vector2d> poisson_interior(const Domain& d, unsigned seed) {
     add(x, kPoissonRadius * d.h(x));
     active.push_back(k);
   }
+  for (const Eigen::Vector2d& x : d.fixed) {
+    add(x, kPoissonRadius * d.h(x));
+    active.push_back(static_cast<int>(pts.size()) - 1);
+  }
   std::mt19937_64 rng(seed);
   while (!active.empty()) {
     const std::size_t slot = static_cast<std::size_t>(unit(rng) * static_cast<double>(active.size()));
@@ -116,14 +121,15 @@ double twice_area(const Points2& P, int a, int b, int c) {
   return e1.x() * e2.y() - e1.y() * e2.x();
 }
 
-// One round of smoothing on the triangulation F of P: every interior vertex, in index order (Gauss–Seidel, so
-// deterministic), moves to the average of its triangles' centroids weighted by area/h(centroid)² — each triangle
+// One round of smoothing on the triangulation F of P: every vertex from index `first_movable` on (the interior
+// vertices that are not fixed points), in index order (Gauss–Seidel, so deterministic), moves to the average of its triangles' centroids weighted by area/h(centroid)² — each triangle
 // counted by its area in units of the local target size, so that on a graded disk the small triangles pull as
 // hard as the large ones (weights area alone or area/h⁴ left the smallest angle of a graded disk at 20°, this one
 // at 25°; uniform meshes are the same under all three) — unless that would leave one of its triangles with less
 // than a tenth of the smallest area around it before the move (then it stays). So every triangle keeps a positive
 // area and the points stay distinct and strictly inside the outline.
-void smooth(Points2& P, const Faces& F, int nb, const std::function<double(const Eigen::Vector2d&)>& h) {
+void smooth(Points2& P, const Faces& F, int first_movable,
+            const std::function<double(const Eigen::Vector2d&)>& h) {
   const int nv = static_cast<int>(P.rows()), nf = static_cast<int>(F.rows());
   std::vector<int> offset(static_cast<std::size_t>(nv) + 1, 0), incident(3 * static_cast<std::size_t>(nf));
   for (int f = 0; f < nf; ++f)
@@ -133,7 +139,7 @@ void smooth(Points2& P, const Faces& F, int nb, const std::function<double(const
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) incident[fill[F(f, k)]++] = f;
 
-  for (int v = nb; v < nv; ++v) {
+  for (int v = first_movable; v < nv; ++v) {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     double weight = 0.0, smallest = std::numeric_limits<double>::infinity();
     for (int n = offset[v]; n < offset[v + 1]; ++n) {
@@ -167,8 +173,9 @@ TriangleMesh generate(const Domain& d, unsigned seed) {
   for (std::size_t i = 0; i < interior.size(); ++i) P.row(nb + static_cast<Eigen::Index>(i)) = interior[i].transpose();
 
   Faces F = detail::delaunay_in_convex_polygon(P, nb);
+  const int first_movable = nb + static_cast<int>(d.fixed.size());
   for (int round = 0; round < kSmoothingRounds; ++round) {
-    smooth(P, F, nb, d.h);
+    smooth(P, F, first_movable, d.h);
     F = detail::delaunay_in_convex_polygon(P, nb);
   }
   TriangleMesh mesh;
@@ -193,6 +200,25 @@ void require_vertex_count(const char* function, double bound) {
   if (!(bound <= kMaxVertices))
     throw ParameterError(detail::concat(function, ": the mesh would have up to ", bound, " vertices, more than the ",
                                         kMaxVertices, " this generator makes; use a larger edge_length"));
+}
+
+// Fixed points of a rectangle at least edge_length/2 inside the outline (the boundary's own points are edge_length
+// apart, so a triangle between a fixed point and the outline can still be well shaped) and edge_length apart.
+void require_fixed_points_apart(const char* function, double width, double height, double edge_length,
+                                const std::vector<Eigen::Vector2d>& points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& x = points[i];
+    const double inside = std::min({x.x(), width - x.x(), x.y(), height - x.y()});
+    if (!(inside >= 0.5 * edge_length))
+      throw ParameterError(detail::concat(function, ": fixed_points[", i, "] = (", x.x(), ", ", x.y(),
+                                          ") is invalid; valid: at least edge_length/2 = ", 0.5 * edge_length,
+                                          " inside the rectangle [0, ", width, "] x [0, ", height, "] (metres)"));
+    for (std::size_t k = 0; k < i; ++k)
+      if (!((points[k] - x).norm() >= edge_length))
+        throw ParameterError(detail::concat(function, ": fixed_points[", k, "] and [", i, "] are ",
+                                            (points[k] - x).norm(), " apart; valid: at least edge_length = ",
+                                            edge_length, " (metres)"));
+  }
 }
 
 // ∫ 2π r / h(r)² dr over [0, R] by the midpoint rule on 4000 intervals (h is piecewise linear, so this is far
@@ -222,7 +248,8 @@ std::optional<RadialSizing> scaled(const std::optional<RadialSizing>& sizing, do
 }
 
 // The meshes in the units of `unit_scale` (so edge_length is in [1, 2)); the public functions check and scale.
-TriangleMesh rectangle_in_units(double width, double height, double edge_length, unsigned seed) {
+TriangleMesh rectangle_in_units(double width, double height, double edge_length, unsigned seed,
+                                const std::vector<Eigen::Vector2d>& fixed_points) {
   const int nx = std::max(1, static_cast<int>(std::lround(width / edge_length)));
   const int ny = std::max(1, static_cast<int>(std::lround(height / edge_length)));
   Domain d;
@@ -241,6 +268,7 @@ TriangleMesh rectangle_in_units(double width, double height, double edge_length,
   };
   d.lo = Eigen::Vector2d::Zero();
   d.hi = Eigen::Vector2d(width, height);
+  d.fixed = fixed_points;
   return generate(d, seed);
 }
 
@@ -283,14 +311,18 @@ double unstructured_disk_vertex_bound(double radius, double edge_length, const s
   return disk_vertex_bound_in_units(radius * s, edge_length * s, scaled(sizing, s));
 }
 
-TriangleMesh make_unstructured_rectangle(double width, double height, double edge_length, unsigned seed) {
+TriangleMesh make_unstructured_rectangle(double width, double height, double edge_length, unsigned seed,
+                                         const std::vector<Eigen::Vector2d>& fixed_points) {
   constexpr const char* fn = "make_unstructured_rectangle";
   require_length(fn, "width", width, kMaxLength, "");
   require_length(fn, "height", height, kMaxLength, "");
   require_length(fn, "edge_length", edge_length, 0.5 * std::min(width, height), " and <= min(width, height)/2");
   require_vertex_count(fn, unstructured_rectangle_vertex_bound(width, height, edge_length));
+  require_fixed_points_apart(fn, width, height, edge_length, fixed_points);
   const double s = unit_scale(edge_length);
-  TriangleMesh mesh = rectangle_in_units(width * s, height * s, edge_length * s, seed);
+  std::vector<Eigen::Vector2d> fixed_in_units = fixed_points;
+  for (Eigen::Vector2d& x : fixed_in_units) x *= s;  // a power of two: exact, so they come back exactly
+  TriangleMesh mesh = rectangle_in_units(width * s, height * s, edge_length * s, seed, fixed_in_units);
   mesh.V /= s;
   return mesh;
 }

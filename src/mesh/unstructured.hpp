@@ -22,6 +22,9 @@
 /// them 6. Cost: about 1.8 s per 100 000 vertices (Release, this project's 2-core machine).
 
 #include <optional>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include <bendlab/mesh/triangle_mesh.hpp>
 
@@ -46,13 +49,19 @@ double radial_edge_length(double r, double edge_length, const std::optional<Radi
 ///
 /// Vertices 0..B−1 are the boundary, counter-clockwise from the corner (0, 0): each side is split into
 /// max(1, round(side/edge_length)) equal segments (the four corners included, every boundary vertex exactly on its
-/// side); the interior vertices follow. About 1.15·width·height/edge_length² vertices (an equilateral lattice's
-/// density); `unstructured_rectangle_vertex_bound` bounds the count before generating.
+/// side); vertices B..B+K−1 are the K `fixed_points`, exactly where given (a load or measuring point that must be a
+/// vertex: the sampling grows from them as from the outline, and the smoothing leaves them in place); the other
+/// interior vertices follow. Without fixed points the mesh is the same as before they existed (same random
+/// draws). About 1.15·width·height/edge_length² vertices (an equilateral lattice's density);
+/// `unstructured_rectangle_vertex_bound` bounds the count before generating.
 ///
 /// \param width, height  metres, in [1e-280, 1e280]
 /// \param edge_length    metres, in [1e-280, min(width, height)/2]
 /// \param seed           the random seed: the same seed gives the same mesh, another seed another mesh
-TriangleMesh make_unstructured_rectangle(double width, double height, double edge_length, unsigned seed = 1);
+/// \param fixed_points   metres; each at least edge_length/2 inside the outline and at least edge_length from
+///                       the others (closer, the triangles around them could not be well shaped)
+TriangleMesh make_unstructured_rectangle(double width, double height, double edge_length, unsigned seed = 1,
+                                         const std::vector<Eigen::Vector2d>& fixed_points = {});
 
 /// An unstructured mesh of the disk of radius `radius` centred at the origin, z = 0, with edges of about h(r)
 /// (`RadialSizing`; edge_length everywhere without one).

@@ -14,6 +14,7 @@
 
 #include <bendlab/common/error.hpp>
 #include <bendlab/mesh/detail/delaunay.hpp>
+#include <bendlab/mesh/shell_generators.hpp>
 #include <bendlab/mesh/topology.hpp>
 #include <bendlab/mesh/validate.hpp>
 
@@ -379,6 +380,91 @@ TEST_CASE("unstructured meshes do not depend on the unit of length", "[mesh]") {
 
 // Hidden (run by name: test_mesh "[.unstructured-large]" -s): the numbers of docs/scenes.md, "Unstructured meshes",
 // at ~100 000 vertices, with the generation time. Kept out of the default run for its ~5 s.
+TEST_CASE("make_unstructured_rectangle: fixed points are vertices exactly there, and the mesh stays well shaped",
+          "[mesh]") {
+  const double w = 1.0, h = 0.6, a = 0.05;
+  const std::vector<Eigen::Vector2d> fixed = {{0.5, 0.3}, {0.1234567, 0.5123}, {0.9, 0.04}};
+  const TriangleMesh m = make_unstructured_rectangle(w, h, a, 1, fixed);
+  REQUIRE_NOTHROW(validate_mesh(m));
+  require_flat_and_up(m);
+  REQUIRE(test::total_area(m) == Approx(w * h).epsilon(1e-13));
+  const int nb = 2 * (20 + 12);  // the boundary comes first, then the fixed points (the header's numbering)
+  for (std::size_t k = 0; k < fixed.size(); ++k) {
+    REQUIRE(m.V(nb + static_cast<int>(k), 0) == fixed[k].x());
+    REQUIRE(m.V(nb + static_cast<int>(k), 1) == fixed[k].y());
+  }
+  REQUIRE(is_delaunay(m, 1e-7));
+  // The same bound as the meshes without fixed points (the quality test above; measured 32.1°): the sampling
+  // grows around them as around the outline.
+  CHECK(quality(m).min_angle_degrees > 20.0);
+  // Refused: too close to the outline (< a/2) or to another fixed point (< a), naming the point.
+  REQUIRE_THROWS_WITH(make_unstructured_rectangle(w, h, a, 1, {{0.02, 0.3}}), Contains("fixed_points[0]"));
+  REQUIRE_THROWS_WITH(make_unstructured_rectangle(w, h, a, 1, {{0.5, 0.3}, {0.53, 0.3}}),
+                      Contains("fixed_points[0] and [1]"));
+}
+
+TEST_CASE("unstructured shell surfaces: on their surfaces, outward, closed seams, fixed and boundary vertices",
+          "[mesh]") {
+  // Cylinder R = 0.4, L = 1.5, edge 0.1, seam at −π/2, two fixed points at angle 0 and π on the middle circle.
+  const double R = 0.4, L = 1.5, a = 0.1;
+  const TriangleMesh c = make_unstructured_cylinder(R, L, a, -0.5 * kPi, {{0.0, 0.75}, {kPi, 0.75}});
+  REQUIRE_NOTHROW(validate_mesh(c));
+  REQUIRE(test::euler_characteristic(c) == 0);  // an annulus: the seam is closed
+  const MeshTopology ct = build_topology(c.F, c.num_vertices());
+  REQUIRE(ct.boundary_loops.size() == 2);
+  for (const std::vector<int>& loop : ct.boundary_loops)
+    for (int v : loop) REQUIRE((c.V(v, 2) == 0.0 || c.V(v, 2) == L));
+  for (int v = 0; v < c.num_vertices(); ++v) REQUIRE(c.V.row(v).head<2>().norm() == Approx(R).epsilon(1e-14));
+  for (int f = 0; f < c.num_faces(); ++f) {
+    const Eigen::Vector3d centroid = test::face_centroid(c, f);
+    REQUIRE(test::face_normal(c, f).dot(Eigen::Vector3d(centroid.x(), centroid.y(), 0.0)) > 0.0);
+  }
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(R, 0.0, 0.75), Eigen::Vector3d(-R, 0.0, 0.75)}) {
+    double nearest = 1.0;
+    for (int v = 0; v < c.num_vertices(); ++v) nearest = std::min(nearest, (c.V.row(v).transpose() - p).norm());
+    REQUIRE(nearest < 1e-15);
+  }
+  CHECK(quality(c).min_angle_degrees > 20.0);  // measured 31.3°: the weld keeps the rectangle's triangles
+  REQUIRE_THROWS_WITH(make_unstructured_cylinder(R, L, a, 0.0, {{0.0, 0.75}}), Contains("unrolled"));
+
+  // Band R = 10, 18° hole, 32 around, seam at 45°: the equator and the rim have 32 vertices each, at azimuths
+  // 45° + k·11.25°, exactly on their circles; everything on the sphere.
+  const double r = 10.0, hole = 18.0 * kPi / 180.0;
+  const int n = 32;
+  const TriangleMesh b = make_unstructured_spherical_band(r, hole, n, 0.25 * kPi);
+  REQUIRE_NOTHROW(validate_mesh(b));
+  REQUIRE(test::euler_characteristic(b) == 0);
+  const MeshTopology bt = build_topology(b.F, b.num_vertices());
+  REQUIRE(bt.boundary_loops.size() == 2);
+  for (const std::vector<int>& loop : bt.boundary_loops) {
+    REQUIRE(loop.size() == static_cast<std::size_t>(n));
+    const bool equator = b.V(loop[0], 2) == 0.0;
+    for (int v : loop) {
+      if (equator) REQUIRE(b.V(v, 2) == 0.0);
+      else REQUIRE(b.V(v, 2) == Approx(r * std::cos(hole)).epsilon(1e-15));
+      const double steps = (std::atan2(b.V(v, 1), b.V(v, 0)) - 0.25 * kPi) / (2.0 * kPi / n);
+      REQUIRE(std::abs(steps - std::round(steps)) < 1e-12);
+    }
+  }
+  for (int v = 0; v < b.num_vertices(); ++v) REQUIRE(b.V.row(v).norm() == Approx(r).epsilon(1e-14));
+  for (int f = 0; f < b.num_faces(); ++f) REQUIRE(test::face_normal(b, f).dot(test::face_centroid(b, f)) > 0.0);
+  // Mercator's map is conformal, so the Delaunay strip's angles survive (to first order in the edge length):
+  // measured 32.6°.
+  CHECK(quality(b).min_angle_degrees > 20.0);
+  REQUIRE_THROWS_WITH(make_unstructured_spherical_band(r, hole, 6, 0.0), Contains("n_around"));
+
+  // Panel: the Scordelis–Lo roof's surface, on the cylinder about y, outward (+z at the crown).
+  const TriangleMesh p = make_unstructured_cylindrical_panel(25.0, 50.0, 40.0 * kPi / 180.0, 2.5);
+  REQUIRE_NOTHROW(validate_mesh(p));
+  REQUIRE(test::euler_characteristic(p) == 1);
+  for (int v = 0; v < p.num_vertices(); ++v) REQUIRE(std::hypot(p.V(v, 0), p.V(v, 2)) == Approx(25.0).epsilon(1e-14));
+  for (int f = 0; f < p.num_faces(); ++f) {
+    const Eigen::Vector3d centroid = test::face_centroid(p, f);
+    REQUIRE(test::face_normal(p, f).dot(Eigen::Vector3d(centroid.x(), 0.0, centroid.z())) > 0.0);
+  }
+  CHECK(quality(p).min_angle_degrees > 20.0);  // measured 29.6° (an isometry of the rectangle's mesh)
+}
+
 TEST_CASE("unstructured meshes at 100 000 vertices: quality and time", "[.unstructured-large]") {
   struct Case {
     const char* name;
