@@ -1,20 +1,25 @@
-// The linear shell obstacle course (src/scene/shell_course.hpp): every problem at several resolutions with each
-// bending model named on the command line (with the stvk membrane), written as docs/results/shell_course.csv and
-// a Markdown convergence table docs/results/shell_course.md.
+// The linear shell obstacle course (src/scene/shell_course.hpp): every problem on the regular, jittered and
+// unstructured meshes at several resolutions with each bending model named on the command line (with the stvk
+// membrane), written as docs/results/shell_course.csv and a Markdown convergence table docs/results/shell_course.md.
 //
-//   build/bench/studies/shell_course [--models KL-midedge,COS00,GH+03] [--max-n 32] [--n 4,8,16,32]
-//                                    [--only SUBSTRING] [--cos00 limit|control] [--out docs/results]
+//   build/bench/studies/shell_course [--models KL-midedge,COS00,GH+03,KL-director-tan,KL-director-sin] [--max-n 32]
+//                                    [--n 4,8,16,32] [--only SUBSTRING] [--cos00 limit|control] [--out docs/results]
 //
 // --n lists the resolutions (default 4, 8, ... up to --max-n); --only keeps the problems whose label contains
 // SUBSTRING (e.g. "cylinder"; the files are then shell_course_<SUBSTRING>.*); --cos00 limit (default) solves COS00
 // as the complete Cirak et al. shell (membrane COS00-membrane, point loads and the measured displacement on the
 // limit surface: shell_solve_options_for), --cos00 control as before: the stvk membrane on the control mesh, loads
-// and measurement at the control vertices.
+// and measurement at the control vertices. The clamped plate is clamped as each model can express it
+// (plate_clamp_for: the director shells by one held row with their boundary directors at rest, the others by two
+// held rows).
 // A model the registry does not have, or whose factory rejects a problem's mesh, appears in the table as skipped
-// with the reason.
+// with the reason. The hand-written reading <out>/<stem>_reading.md, when it exists, is copied verbatim to the top
+// of the Markdown file; below it a summary of the observed convergence (computed here from the runs), then the
+// tables.
 
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -32,7 +37,19 @@ namespace {
 
 struct Series {
   std::string label;
-  std::function<ShellProblem(int)> make;
+  std::function<ShellProblem(int n, const std::string& model)> make;
+};
+
+struct Run {
+  int n = 0;
+  double normalised = 0.0;
+};
+
+struct Options {
+  std::string models = "KL-midedge,COS00,GH+03,KL-director-tan,KL-director-sin";
+  std::string out_dir = "docs/results", n_list, only, cos00 = "limit";
+  int max_n = 32;
+  std::string command = "build/bench/studies/shell_course";
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -43,123 +60,177 @@ std::vector<std::string> split(const std::string& list) {
   return out;
 }
 
+// The problems in the order of the tables, each on the three course meshes.
+std::vector<Series> course_series() {
+  struct Problem {
+    std::string label;
+    std::function<ShellProblem(int, CourseMesh, const std::string&)> make;
+  };
+  const std::vector<Problem> problems = {
+      {"plate, simply supported",
+       [](int n, CourseMesh m, const std::string&) { return square_plate_problem(PlateSupport::Simple, n, m); }},
+      {"plate, clamped",
+       [](int n, CourseMesh m, const std::string& model) {
+         return square_plate_problem(plate_clamp_for(model), n, m);
+       }},
+      {"Scordelis-Lo", [](int n, CourseMesh m, const std::string&) { return scordelis_lo_problem(n, m); }},
+      {"pinched cylinder", [](int n, CourseMesh m, const std::string&) { return pinched_cylinder_problem(n, m); }},
+      {"pinched hemisphere",
+       [](int n, CourseMesh m, const std::string&) { return pinched_hemisphere_problem(n, m); }},
+  };
+  std::vector<Series> out;
+  for (const Problem& p : problems)
+    for (CourseMesh mesh : {CourseMesh::Regular, CourseMesh::Jittered, CourseMesh::Unstructured})
+      out.push_back({p.label + ", " + to_string(mesh), [make = p.make, mesh](int n, const std::string& model) {
+                       return make(n, mesh, model);
+                     }});
+  return out;
+}
+
+// The 1-minute load average (/proc/loadavg), or -1 where there is none.
+double load_average() {
+  std::ifstream in("/proc/loadavg");
+  double one = -1.0;
+  in >> one;
+  return in ? one : -1.0;
+}
+
+// The hand-written reading, verbatim, or nothing.
+std::string reading(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return {};
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str() + "\n";
+}
+
+// One line of the convergence summary: the two finest runs of a model on a series, the factor by which the error
+// |v − 1| fell between them and the order log2 of that factor (per halving of h).
+std::string summary_row(const std::string& label, const std::string& model, const std::vector<Run>& runs) {
+  if (runs.size() < 2) return {};
+  const Run& coarse = runs[runs.size() - 2];
+  const Run& fine = runs.back();
+  const double e0 = std::abs(coarse.normalised - 1.0), e1 = std::abs(fine.normalised - 1.0);
+  const double factor = e0 / e1, order = std::log(factor) / std::log(static_cast<double>(fine.n) / coarse.n);
+  char row[240];
+  std::snprintf(row, sizeof row, "| %s | %s | %.4f (n = %d) | %.4f (n = %d) | %.2f | %.2f |\n", label.c_str(),
+                model.c_str(), coarse.normalised, coarse.n, fine.normalised, fine.n, factor, order);
+  return row;
+}
+
+int usage_error(const std::string& message) {
+  std::cerr << "shell_course: " << message << "\n";
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string models_arg = "KL-midedge,COS00,GH+03", out_dir = "docs/results", n_arg, only, cos00 = "limit";
-  int max_n = 32;
-  std::string command = "build/bench/studies/shell_course";
+  Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    command += " " + arg;
-    if (i + 1 >= argc) {
-      std::cerr << "shell_course: " << arg << " needs a value (--models LIST, --max-n N, --n LIST, --only TEXT, "
-                   "--cos00 limit|control, --out DIR)\n";
-      return 2;
-    }
+    o.command += " " + arg;
+    if (i + 1 >= argc)
+      return usage_error(arg + " needs a value (--models LIST, --max-n N, --n LIST, --only TEXT, --cos00 "
+                               "limit|control, --out DIR)");
     const std::string value = argv[++i];
-    command += " " + value;
-    if (arg == "--models") models_arg = value;
-    else if (arg == "--out") out_dir = value;
-    else if (arg == "--max-n") max_n = std::atoi(value.c_str());
-    else if (arg == "--n") n_arg = value;
-    else if (arg == "--only") only = value;
-    else if (arg == "--cos00") cos00 = value;
-    else {
-      std::cerr << "shell_course: unknown option " << arg
-                << " (valid: --models, --max-n, --n, --only, --cos00, --out)\n";
-      return 2;
-    }
+    o.command += " " + value;
+    if (arg == "--models") o.models = value;
+    else if (arg == "--out") o.out_dir = value;
+    else if (arg == "--max-n") o.max_n = std::atoi(value.c_str());
+    else if (arg == "--n") o.n_list = value;
+    else if (arg == "--only") o.only = value;
+    else if (arg == "--cos00") o.cos00 = value;
+    else return usage_error("unknown option " + arg + " (valid: --models, --max-n, --n, --only, --cos00, --out)");
   }
-  if (max_n < 4) {
-    std::cerr << "shell_course: --max-n must be an integer >= 4\n";
-    return 2;
-  }
-  if (cos00 != "limit" && cos00 != "control") {
-    std::cerr << "shell_course: --cos00 " << cos00 << " is invalid (valid: limit, control)\n";
-    return 2;
-  }
+  if (o.max_n < 4) return usage_error("--max-n must be an integer >= 4");
+  if (o.cos00 != "limit" && o.cos00 != "control")
+    return usage_error("--cos00 " + o.cos00 + " is invalid (valid: limit, control)");
   std::vector<int> resolutions;
-  if (n_arg.empty())
-    for (int n = 4; n <= max_n; n *= 2) resolutions.push_back(n);
-  for (const std::string& item : split(n_arg)) {
+  if (o.n_list.empty())
+    for (int n = 4; n <= o.max_n; n *= 2) resolutions.push_back(n);
+  for (const std::string& item : split(o.n_list)) {
     const int n = std::atoi(item.c_str());
-    if (n < 2 || n % 2 != 0) {
-      std::cerr << "shell_course: --n " << item << " is invalid (each resolution an even integer >= 2)\n";
-      return 2;
-    }
+    if (n < 2 || n % 2 != 0) return usage_error("--n " + item + " is invalid (each resolution an even integer >= 2)");
     resolutions.push_back(n);
   }
-  const std::vector<std::string> models = split(models_arg);
-  const std::vector<Series> series = {
-      {"plate, simply supported, regular", [](int n) { return square_plate_problem(false, n); }},
-      {"plate, simply supported, jittered",
-       [](int n) { return square_plate_problem(false, n, TriangulationPattern::Jittered); }},
-      {"plate, clamped, regular", [](int n) { return square_plate_problem(true, n); }},
-      {"plate, clamped, jittered",
-       [](int n) { return square_plate_problem(true, n, TriangulationPattern::Jittered); }},
-      {"Scordelis-Lo, regular", [](int n) { return scordelis_lo_problem(n); }},
-      {"Scordelis-Lo, jittered", [](int n) { return scordelis_lo_problem(n, TriangulationPattern::Jittered); }},
-      {"pinched cylinder, regular", [](int n) { return pinched_cylinder_problem(n); }},
-      {"pinched cylinder, jittered",
-       [](int n) { return pinched_cylinder_problem(n, TriangulationPattern::Jittered); }},
-      {"pinched hemisphere, regular", [](int n) { return pinched_hemisphere_problem(n); }},
-      {"pinched hemisphere, jittered",
-       [](int n) { return pinched_hemisphere_problem(n, TriangulationPattern::Jittered); }},
-  };
+  const std::vector<std::string> models = split(o.models);
   std::string stem = "shell_course";  // with --only: shell_course_<SUBSTRING, non-alphanumerics as '_'>
-  if (!only.empty()) stem += "_" + only;
+  if (!o.only.empty()) stem += "_" + o.only;
   for (char& c : stem)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  std::ofstream csv(out_dir + "/" + stem + ".csv");
-  std::ofstream md(out_dir + "/" + stem + ".md");
-  if (!csv || !md) {
-    std::cerr << "shell_course: cannot write to " << out_dir << " (does the directory exist?)\n";
-    return 2;
-  }
+  std::ofstream csv(o.out_dir + "/" + stem + ".csv");
+  if (!csv) return usage_error("cannot write to " + o.out_dir + " (does the directory exist?)");
   csv << "problem,model,n,free_dofs,value,reference,normalised,converged,skipped\n";
-  md << "# Linear shell obstacle course\n\nMeasured displacement / published reference (1 = exact), stvk membrane "
-        "plus the bending model"
-     << (cos00 == "limit" ? " (COS00: the complete Cirak et al. shell, COS00-membrane, point loads and the "
-                            "measured displacement on the limit surface)"
-                          : " (COS00 too, loads and measurement at the control vertices)")
-     << ", full models (no symmetry planes); seconds: wall time of the solve on a shared 2-core machine; "
-        "n = cells along a side of the customary quarter (plates: the whole plate; pinched cylinder: the eighth), DOFs = free DOFs of the full model. "
-        "Problem definitions, loads, supports and sources: src/scene/shell_course.hpp. Regenerate with\n\n    "
-     << command << "\n\n";
+
+  const double load_before = load_average();
+  const auto started = std::chrono::steady_clock::now();
+  std::ostringstream tables, summary;
   try {
-    for (const Series& s : series) {
-      if (s.label.find(only) == std::string::npos) continue;
-      const ShellProblem first = s.make(4);
-      md << "## " << s.label << "\n\nReference " << first.reference << " (" << first.source << ").\n\n"
-         << "| model | n | DOFs | value | normalised | seconds |\n|---|---|---|---|---|---|\n";
+    for (const Series& s : course_series()) {
+      if (s.label.find(o.only) == std::string::npos) continue;
+      const ShellProblem first = s.make(4, "KL-midedge");
+      tables << "## " << s.label << "\n\nReference " << first.reference << " (" << first.source << ").";
+      if (first.name == "plate-clamped")
+        tables << " KL-director-tan/-sin: one row held, the boundary directors at rest (PlateSupport::ClampEdges); "
+                  "the other models: two rows held (ClampTwoRows).";
+      tables << "\n\n| model | n | DOFs | value | normalised | seconds |\n|---|---|---|---|---|---|\n";
       for (const std::string& model : models) {
-        const ShellSolveOptions options =
-            cos00 == "limit" ? shell_solve_options_for(model) : ShellSolveOptions{};
+        const ShellSolveOptions options = o.cos00 == "limit" ? shell_solve_options_for(model) : ShellSolveOptions{};
+        std::vector<Run> runs;
         for (int n : resolutions) {
-          const ShellProblem p = s.make(n);
+          const ShellProblem p = s.make(n, model);
           const auto start = std::chrono::steady_clock::now();
           const ShellResult r = solve_shell_problem(p, model, options);
           const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           csv << '"' << s.label << "\"," << model << ',' << n << ',' << r.num_free_dofs << ',' << r.value << ','
               << p.reference << ',' << r.normalised << ',' << r.converged << ",\"" << r.skipped << "\"\n";
           if (!r.skipped.empty()) {
-            md << "| " << model << " | – | – | skipped: " << r.skipped << " | – | – |\n";
+            tables << "| " << model << " | – | – | skipped: " << r.skipped << " | – | – |\n";
             break;
           }
           char row[160];
           std::snprintf(row, sizeof row, "| %s | %d | %d | %.5g | %.4f%s | %.1f |\n", model.c_str(), n,
                         r.num_free_dofs, r.value, r.normalised, r.converged ? "" : " (not converged)", seconds);
-          md << row;
-          std::fprintf(stderr, "%-36s %-12s n = %3d  %.4f  (%.1f s)\n", s.label.c_str(), model.c_str(), n,
+          tables << row;
+          if (r.converged) runs.push_back({n, r.normalised});
+          std::fprintf(stderr, "%-36s %-16s n = %3d  %.4f  (%.1f s)\n", s.label.c_str(), model.c_str(), n,
                        r.normalised, seconds);
         }
+        summary << summary_row(s.label, model, runs);
       }
-      md << "\n";
+      tables << "\n";
     }
   } catch (const Error& e) {
     std::cerr << "shell_course: " << e.what() << "\n";
     return 1;
   }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double load_after = load_average();
+
+  std::ofstream md(o.out_dir + "/" + stem + ".md");
+  if (!md) return usage_error("cannot write to " + o.out_dir + " (does the directory exist?)");
+  md << "# Linear shell obstacle course\n\n" << reading(o.out_dir + "/" + stem + "_reading.md");
+  md << "Measured displacement / published reference (1 = exact), stvk membrane plus the bending model"
+     << (o.cos00 == "limit" ? " (COS00: the complete Cirak et al. shell, COS00-membrane, point loads and the "
+                              "measured displacement on the limit surface)"
+                            : " (COS00 too, loads and measurement at the control vertices)")
+     << ", full models (no symmetry planes), on the regular, jittered and unstructured meshes (CourseMesh); "
+        "seconds: wall time of the solve; n = cells along a side of the customary quarter (plates: the whole "
+        "plate; pinched cylinder: the eighth; unstructured: the edge length that matches it, shell_course.hpp), "
+        "DOFs = free DOFs of the full model (a director shell's directors included). Problem definitions, loads, "
+        "supports and sources: src/scene/shell_course.hpp. Regenerate with\n\n    "
+     << o.command << "\n\n";
+  char machine[200];
+  std::snprintf(machine, sizeof machine,
+                "Machine: 2 cores shared with other jobs, 1-minute load average %.2f at the start and %.2f at the "
+                "end; %.0f s wall for the whole run.\n\n",
+                load_before, load_after, wall);
+  md << machine;
+  md << "## Observed convergence\n\nThe two finest converged runs of each model on each series, the factor by "
+        "which the error |normalised − 1| fell between them and the order log(factor)/log(n ratio) (computed from "
+        "the tables below).\n\n| series | model | coarser | finer | factor | order |\n|---|---|---|---|---|---|\n"
+     << summary.str() << "\n"
+     << tables.str();
   return 0;
 }

@@ -122,9 +122,9 @@ double twice_area(const Points2& P, int a, int b, int c) {
 }
 
 // One round of smoothing on the triangulation F of P: every vertex from index `first_movable` on (the interior
-// vertices that are not fixed points), in index order (Gauss–Seidel, so deterministic), moves to the average of its triangles' centroids weighted by area/h(centroid)² — each triangle
-// counted by its area in units of the local target size, so that on a graded disk the small triangles pull as
-// hard as the large ones (weights area alone or area/h⁴ left the smallest angle of a graded disk at 20°, this one
+// vertices that are not fixed points), in index order (Gauss–Seidel, so deterministic), moves to the average of
+// its triangles' centroids weighted by area/h(centroid)² — each triangle counted by its area in units of the local
+// target size, so that on a graded disk the small triangles pull as hard as the large ones (weights area alone or area/h⁴ left the smallest angle of a graded disk at 20°, this one
 // at 25°; uniform meshes are the same under all three) — unless that would leave one of its triangles with less
 // than a tenth of the smallest area around it before the move (then it stays). So every triangle keeps a positive
 // area and the points stay distinct and strictly inside the outline.

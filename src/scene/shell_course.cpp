@@ -1,5 +1,6 @@
 #include <bendlab/scene/shell_course.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -10,6 +11,7 @@
 #include <bendlab/mesh/curvature.hpp>
 #include <bendlab/mesh/shell_generators.hpp>
 #include <bendlab/mesh/topology.hpp>
+#include <bendlab/mesh/unstructured.hpp>
 #include <bendlab/solvers/energy_function.hpp>
 #include <bendlab/solvers/static_solver.hpp>
 
@@ -48,10 +50,54 @@ void require_even(const char* problem, int n) {
                                         "measured point)"));
 }
 
-void require_regular_or_jittered(const char* problem, TriangulationPattern pattern) {
-  if (pattern != TriangulationPattern::Regular && pattern != TriangulationPattern::Jittered)
-    throw ParameterError(detail::concat(problem, ": pattern \"", to_string(pattern),
-                                        "\" is not available; valid: \"regular\", \"jittered\""));
+// The structured pattern of a regular or jittered course mesh.
+TriangulationPattern grid_pattern(CourseMesh mesh) {
+  return mesh == CourseMesh::Jittered ? TriangulationPattern::Jittered : TriangulationPattern::Regular;
+}
+
+// Puts vertex v exactly at p (a generator placed it there up to the round-off of its map onto the surface, or,
+// jittered, moved it).
+void put_vertex_at(TriangleMesh& mesh, int v, const Eigen::Vector3d& p) { mesh.V.row(v) = p.transpose(); }
+
+// The square [origin, origin + side]² in n × n cells of a grid pattern, or unstructured with edges side/n and a
+// vertex at its centre.
+TriangleMesh square_mesh(double origin, double side, int n, CourseMesh mesh) {
+  TriangleMesh square;
+  if (mesh == CourseMesh::Unstructured)
+    square = make_unstructured_rectangle(side, side, side / n, 1, {Eigen::Vector2d(0.5 * side, 0.5 * side)});
+  else
+    square = make_rectangle(side, side, n, n, grid_pattern(mesh));
+  square.V.col(0).array() += origin;
+  square.V.col(1).array() += origin;
+  return square;
+}
+
+// Every boundary edge of the mesh (a plate clamped all round).
+std::vector<int> all_boundary_edges(const TriangleMesh& mesh) {
+  return build_topology(mesh.F, mesh.num_vertices()).boundary_edges;
+}
+
+// The edge length of the unstructured roof: about the regular cell's √(area) (cells of the 2n × 2n roof), rounded
+// so that a side of length `even_side` (the free edge) has an even number of equal segments — a vertex at its
+// midpoint.
+double roof_edge_length(double arc, double even_side, int n) {
+  const double cell = std::sqrt((arc / (2 * n)) * (even_side / (2 * n)));
+  const long half_segments = std::max(1L, std::lround(even_side / (2.0 * cell)));
+  return even_side / (2.0 * static_cast<double>(half_segments));
+}
+
+// A bending model that cannot express the problem's clamp of boundary edges (ModelInfo::boundary_clamp) is
+// refused by name: holding its positions alone would solve a simple support under the clamp's name.
+void require_boundary_clamp(const ShellProblem& problem, const std::vector<std::string>& model_ids) {
+  if (problem.clamped_edges.empty()) return;
+  for (const std::string& id : model_ids) {
+    const ModelInfo& model = find_model(id);
+    if (model.kind == ModelKind::Bending && !model.boundary_clamp)
+      throw ParameterError(detail::concat(
+          problem.name, ": the clamp of ", problem.clamped_edges.size(), " boundary edges holds their tangent plane, ",
+          "which needs a bending model that clamps a boundary edge itself (KL-director-tan, KL-director-sin); ", id,
+          " holds only the positions there, a simple support. Use PlateSupport::ClampTwoRows (plate_clamp_for)"));
+  }
 }
 
 // The limit point of vertex v as weights on the control vertices (loop_patch.hpp): v is corner 0, 1 or 2 of any
@@ -83,27 +129,50 @@ Eigen::VectorXd load_on_limit_surface(const TriangleMesh& mesh, const MeshTopolo
 
 }  // namespace
 
-ShellProblem square_plate_problem(bool clamped, int n, TriangulationPattern pattern) {
+std::string to_string(CourseMesh mesh) {
+  switch (mesh) {
+    case CourseMesh::Regular: return "regular";
+    case CourseMesh::Jittered: return "jittered";
+    case CourseMesh::Unstructured: return "unstructured";
+  }
+  return "?";
+}
+
+CourseMesh course_mesh_from_string(const std::string& name) {
+  for (CourseMesh mesh : {CourseMesh::Regular, CourseMesh::Jittered, CourseMesh::Unstructured})
+    if (to_string(mesh) == name) return mesh;
+  throw ParameterError(detail::concat("course mesh \"", name, "\" is unknown; valid: \"regular\", \"jittered\", "
+                                      "\"unstructured\""));
+}
+
+PlateSupport plate_clamp_for(const std::string& model_id) {
+  return find_model(model_id).boundary_clamp ? PlateSupport::ClampEdges : PlateSupport::ClampTwoRows;
+}
+
+ShellProblem square_plate_problem(PlateSupport support, int n, CourseMesh mesh) {
   require_even("square_plate_problem", n);
+  const bool clamped = support != PlateSupport::Simple;
   ShellProblem p;
   p.name = clamped ? "plate-clamped" : "plate-simply-supported";
-  p.pattern = to_string(pattern);
+  p.pattern = to_string(mesh);
   p.resolution = n;
   p.material.youngs_modulus = 1e6;
   p.material.poisson_ratio = 0.3;
   p.material.thickness = 0.01;
   const double a = 1.0, q = 1.0, h = a / n;
-  // Clamped: one extra row of cells all round, pinned with the boundary row (two rows held).
-  const int cells = clamped ? n + 2 : n;
-  p.mesh = make_rectangle(a + (clamped ? 2.0 * h : 0.0), a + (clamped ? 2.0 * h : 0.0), cells, cells, pattern);
-  if (clamped) p.mesh.V.col(0).array() -= h, p.mesh.V.col(1).array() -= h;
+  // Two rows: one extra row of cells all round, held with the boundary row.
+  p.mesh = support == PlateSupport::ClampTwoRows ? square_mesh(-h, a + 2.0 * h, n + 2, mesh)
+                                                 : square_mesh(0.0, a, n, mesh);
   const double tol = 1e-9 * a;
   const auto held = [&](const Eigen::Vector3d& x) {
     return x[0] < tol || x[1] < tol || x[0] > a - tol || x[1] > a - tol;
   };
   for (int c = 0; c < 3; ++c) fix_where(p.mesh, c, held, p.fixed_dofs);
+  if (support == PlateSupport::ClampEdges) p.clamped_edges = all_boundary_edges(p.mesh);
   p.load = uniform_load(p.mesh, Eigen::Vector3d(0.0, 0.0, -q));
   p.measured_vertex = nearest_vertex(p.mesh, Eigen::Vector3d(0.5 * a, 0.5 * a, 0.0));
+  if (mesh == CourseMesh::Unstructured)  // the fixed point, up to the round-off of the shift by −h
+    put_vertex_at(p.mesh, p.measured_vertex, Eigen::Vector3d(0.5 * a, 0.5 * a, 0.0));
   p.measured_direction = Eigen::Vector3d(0.0, 0.0, -1.0);
   const double alpha = clamped ? 0.001265319 : 0.0040624;
   p.reference = alpha * q * std::pow(a, 4) / p.material.bending_stiffness();
@@ -112,49 +181,65 @@ ShellProblem square_plate_problem(bool clamped, int n, TriangulationPattern patt
   return p;
 }
 
-ShellProblem scordelis_lo_problem(int n, TriangulationPattern pattern) {
+ShellProblem scordelis_lo_problem(int n, CourseMesh mesh) {
   require_even("scordelis_lo_problem", n);
   ShellProblem p;
   p.name = "scordelis-lo";
-  p.pattern = to_string(pattern);
+  p.pattern = to_string(mesh);
   p.resolution = n;
   p.material.youngs_modulus = 4.32e8;
   p.material.poisson_ratio = 0.0;
   p.material.thickness = 0.25;
   const double radius = 25.0, length = 50.0, half_angle = 40.0 * kPi / 180.0;
-  p.mesh = make_cylindrical_panel(radius, length, half_angle, 2 * n, 2 * n, pattern);
+  const double arc = 2.0 * half_angle * radius;
+  p.mesh = mesh == CourseMesh::Unstructured
+               ? make_unstructured_cylindrical_panel(radius, length, half_angle, roof_edge_length(arc, length, n))
+               : make_cylindrical_panel(radius, length, half_angle, 2 * n, 2 * n, grid_pattern(mesh));
+  const Eigen::Vector3d free_edge_midpoint(radius * std::sin(half_angle), 0.0, radius * std::cos(half_angle));
+  p.measured_vertex = nearest_vertex(p.mesh, free_edge_midpoint);
   const double tol = 1e-9 * length;
   const auto end = [&](const Eigen::Vector3d& x) { return std::abs(std::abs(x[1]) - 0.5 * length) < tol; };
   fix_where(p.mesh, 0, end, p.fixed_dofs);
   fix_where(p.mesh, 2, end, p.fixed_dofs);
-  fix_where(p.mesh, 1, [&](const Eigen::Vector3d& x) { return std::abs(x[1]) < tol; }, p.fixed_dofs);
+  if (mesh == CourseMesh::Regular)
+    fix_where(p.mesh, 1, [&](const Eigen::Vector3d& x) { return std::abs(x[1]) < tol; }, p.fixed_dofs);
+  else  // no vertex row on the mid-span section: the axial gauge alone, statically determinate
+    p.fixed_dofs.push_back(3 * p.measured_vertex + 1);
   p.load = uniform_load(p.mesh, Eigen::Vector3d(0.0, 0.0, -90.0));
-  p.measured_vertex = nearest_vertex(
-      p.mesh, Eigen::Vector3d(radius * std::sin(half_angle), 0.0, radius * std::cos(half_angle)));
   p.measured_direction = Eigen::Vector3d(0.0, 0.0, -1.0);
   p.reference = 0.3006;
   p.source = "Kirchhoff-Love converged value (Kiendl's thesis, sec. 6.2.1); 0.3024 with shear (MacNeal-Harder)";
   return p;
 }
 
-ShellProblem pinched_cylinder_problem(int n, TriangulationPattern pattern) {
+ShellProblem pinched_cylinder_problem(int n, CourseMesh mesh) {
   require_even("pinched_cylinder_problem", n);
-  require_regular_or_jittered("pinched_cylinder_problem", pattern);
   ShellProblem p;
   p.name = "pinched-cylinder";
-  p.pattern = to_string(pattern);
+  p.pattern = to_string(mesh);
   p.resolution = n;
   p.material.youngs_modulus = 3e6;
   p.material.poisson_ratio = 0.3;
   p.material.thickness = 3.0;
   const double radius = 300.0, length = 600.0;
   const int around = 4 * n, along = 2 * n;
-  p.mesh = pattern == TriangulationPattern::Jittered ? make_jittered_cylinder(radius, length, around, along)
-                                                     : make_cylinder(radius, length, around, along);
-  // The loaded vertices: angle 0 and π on the middle ring (vertex j·around + i, make_cylinder), put back exactly.
-  const int a = n * around, b = n * around + 2 * n;
-  p.mesh.V.row(a) << radius, 0.0, 0.5 * length;
-  p.mesh.V.row(b) << -radius, 0.0, 0.5 * length;
+  const Eigen::Vector3d load_a(radius, 0.0, 0.5 * length), load_b(-radius, 0.0, 0.5 * length);
+  int a = 0, b = 0;
+  if (mesh == CourseMesh::Unstructured) {
+    const double cell = std::sqrt((2.0 * kPi * radius / around) * (length / along));
+    p.mesh = make_unstructured_cylinder(radius, length, cell, -0.5 * kPi,
+                                        {Eigen::Vector2d(0.0, 0.5 * length), Eigen::Vector2d(kPi, 0.5 * length)});
+    a = nearest_vertex(p.mesh, load_a);  // the fixed points, up to the round-off of cos and sin
+    b = nearest_vertex(p.mesh, load_b);
+  } else {
+    p.mesh = mesh == CourseMesh::Jittered ? make_jittered_cylinder(radius, length, around, along)
+                                          : make_cylinder(radius, length, around, along);
+    // Angle 0 and π on the middle ring (vertex j·around + i, make_cylinder).
+    a = n * around;
+    b = n * around + 2 * n;
+  }
+  put_vertex_at(p.mesh, a, load_a);  // the loaded vertices exactly at the load points
+  put_vertex_at(p.mesh, b, load_b);
   const double tol = 1e-9 * length;
   const auto end = [&](const Eigen::Vector3d& x) { return x[2] < tol || x[2] > length - tol; };
   fix_where(p.mesh, 0, end, p.fixed_dofs);
@@ -174,27 +259,46 @@ ShellProblem pinched_cylinder_problem(int n, TriangulationPattern pattern) {
   return p;
 }
 
-ShellProblem pinched_hemisphere_problem(int n, TriangulationPattern pattern) {
+ShellProblem pinched_hemisphere_problem(int n, CourseMesh mesh) {
   if (n < 1) throw ParameterError(detail::concat("pinched_hemisphere_problem: n = ", n, " must be >= 1"));
-  require_regular_or_jittered("pinched_hemisphere_problem", pattern);
+  if (mesh == CourseMesh::Unstructured && n % 2 != 0)
+    throw ParameterError(detail::concat("pinched_hemisphere_problem: n = ", n, " must be even on the unstructured ",
+                                        "mesh (4n equator vertices from azimuth 45°: vertices at 0°, 90°, 180°, ",
+                                        "270°)"));
   ShellProblem p;
   p.name = "pinched-hemisphere";
-  p.pattern = to_string(pattern);
+  p.pattern = to_string(mesh);
   p.resolution = n;
   p.material.youngs_modulus = 6.825e7;
   p.material.poisson_ratio = 0.3;
   p.material.thickness = 0.04;
   const double radius = 10.0, hole = 18.0 * kPi / 180.0;
   const int around = 4 * n;
-  p.mesh = pattern == TriangulationPattern::Jittered ? make_jittered_spherical_band(radius, hole, around, n)
-                                                     : make_spherical_band(radius, hole, around, n);
-  // Equator ring 0: azimuth 0°, 90°, 180°, 270° are vertices 0, n, 2n, 3n; rim ring n: vertex n·around + i.
-  const int east = 0, north = n, west = 2 * n, south = 3 * n;
-  const int rim_east = n * around, rim_north = n * around + n;
-  p.mesh.V.row(east) << radius, 0.0, 0.0;  // the loaded vertices exactly on the axes (the jitter moves them)
-  p.mesh.V.row(north) << 0.0, radius, 0.0;
-  p.mesh.V.row(west) << -radius, 0.0, 0.0;
-  p.mesh.V.row(south) << 0.0, -radius, 0.0;
+  const Eigen::Vector3d on_east(radius, 0.0, 0.0), on_north(0.0, radius, 0.0);
+  const Eigen::Vector3d rim_on_east(radius * std::sin(hole), 0.0, radius * std::cos(hole));
+  const Eigen::Vector3d rim_on_north(0.0, radius * std::sin(hole), radius * std::cos(hole));
+  int east = 0, north = 0, west = 0, south = 0, rim_east = 0, rim_north = 0;
+  if (mesh == CourseMesh::Unstructured) {
+    p.mesh = make_unstructured_spherical_band(radius, hole, around, 0.25 * kPi);
+    east = nearest_vertex(p.mesh, on_east);  // boundary vertices at these azimuths (the header says why)
+    north = nearest_vertex(p.mesh, on_north);
+    west = nearest_vertex(p.mesh, -on_east);
+    south = nearest_vertex(p.mesh, -on_north);
+    rim_east = nearest_vertex(p.mesh, rim_on_east);
+    rim_north = nearest_vertex(p.mesh, rim_on_north);
+  } else {
+    p.mesh = mesh == CourseMesh::Jittered ? make_jittered_spherical_band(radius, hole, around, n)
+                                          : make_spherical_band(radius, hole, around, n);
+    // Equator ring 0: azimuth 0°, 90°, 180°, 270° are vertices 0, n, 2n, 3n; rim ring n: vertex n·around + i.
+    east = 0, north = n, west = 2 * n, south = 3 * n;
+    rim_east = n * around, rim_north = n * around + n;
+  }
+  // The loaded vertices exactly on the axes (the jitter moves them; the unstructured band has them up to the
+  // round-off of cos and sin).
+  put_vertex_at(p.mesh, east, on_east);
+  put_vertex_at(p.mesh, north, on_north);
+  put_vertex_at(p.mesh, west, -on_east);
+  put_vertex_at(p.mesh, south, -on_north);
   p.load = Eigen::VectorXd::Zero(3 * p.mesh.num_vertices());
   p.load[3 * east] = 2.0;
   p.load[3 * west] = -2.0;
@@ -235,7 +339,9 @@ ShellResult solve_shell_problem(const ShellProblem& problem, const std::string& 
   Objective objective(problem.mesh.num_vertices());
   Eigen::VectorXd load = problem.load;
   try {
-    objective = make_objective(ModelContext{problem.mesh, topology, problem.material}, {options.membrane, model_id});
+    require_boundary_clamp(problem, {options.membrane, model_id});
+    const ModelContext context{problem.mesh, topology, problem.material, nullptr, &problem.clamped_edges};
+    objective = make_objective(context, {options.membrane, model_id});
     if (options.limit_surface && problem.point_loads)
       load = load_on_limit_surface(problem.mesh, topology, load, problem.fixed_dofs);
   } catch (const ParameterError& e) {
@@ -245,12 +351,16 @@ ShellResult solve_shell_problem(const ShellProblem& problem, const std::string& 
     r.skipped = e.what();
     return r;
   }
-  // A director model's unknowns follow the positions (dof_layout.hpp): no load on them, free, at rest 0.
+  // A director model's unknowns follow the positions (dof_layout.hpp): no load on them, at rest 0, free but on
+  // the clamped edges, where the clamp holds them at rest (kl_director.hpp).
   const DofLayout& layout = objective.layout();
   load = layout.with_zero_scalars(load);
   const ObjectiveFunction base(objective);
   const LoadScaledFunction loaded(base, load, options.load_factor);
-  const DofMap dofs(objective.num_dofs(), problem.fixed_dofs);
+  std::vector<int> held = problem.fixed_dofs;
+  if (layout.num_scalars > 0)
+    for (int e : problem.clamped_edges) held.push_back(layout.num_position_dofs() + e);
+  const DofMap dofs(objective.num_dofs(), held);
   const Eigen::VectorXd rest = layout.with_zero_scalars(as_dof_vector(problem.mesh.V));
   Eigen::VectorXd x = rest;
   const SolverSummary summary = solve_static(loaded, dofs, x);

@@ -9,11 +9,12 @@
 namespace bendlab {
 namespace {
 
-ShellProblem build(ShellCourseProblem::Kind kind, int n, TriangulationPattern pattern) {
+// The problem for `model` (the clamped plate by the clamp the model expresses: plate_clamp_for).
+ShellProblem build(ShellCourseProblem::Kind kind, int n, CourseMesh mesh, const std::string& model_id) {
   switch (kind) {
-    case ShellCourseProblem::Kind::SimplySupportedPlate: return square_plate_problem(false, n, pattern);
-    case ShellCourseProblem::Kind::ClampedPlate: return square_plate_problem(true, n, pattern);
-    case ShellCourseProblem::Kind::ScordelisLo: return scordelis_lo_problem(n, pattern);
+    case ShellCourseProblem::Kind::SimplySupportedPlate: return square_plate_problem(PlateSupport::Simple, n, mesh);
+    case ShellCourseProblem::Kind::ClampedPlate: return square_plate_problem(plate_clamp_for(model_id), n, mesh);
+    case ShellCourseProblem::Kind::ScordelisLo: return scordelis_lo_problem(n, mesh);
   }
   return {};
 }
@@ -37,7 +38,9 @@ std::string ShellCourseProblem::quantity() const {
                 "error = |w/w_ref - 1|";
 }
 
-std::string ShellCourseProblem::reference_source() const { return build(kind_, 4, TriangulationPattern::Regular).source; }
+std::string ShellCourseProblem::reference_source() const {
+  return build(kind_, 4, CourseMesh::Regular, "KL-midedge").source;
+}
 
 std::vector<int> ShellCourseProblem::resolutions(bool quick) const {
   if (quick) return {4, 8};
@@ -55,7 +58,7 @@ std::optional<std::string> ShellCourseProblem::skip_reason(const ModelInfo& mode
 }
 
 StudyRun ShellCourseProblem::run(const ModelInfo& model, const std::string& pattern, int resolution) const {
-  const ShellProblem problem = build(kind_, resolution, pattern_from_string(pattern));
+  const ShellProblem problem = build(kind_, resolution, course_mesh_from_string(pattern), model.id);
   const auto start = std::chrono::steady_clock::now();
   const ShellResult result = solve_shell_problem(problem, model.id);
   StudyRun run;

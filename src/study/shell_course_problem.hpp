@@ -3,7 +3,8 @@
 /// Study problems 2 and 4, from the linear shell obstacle course (scene/shell_course.hpp): the simply supported
 /// and the clamped square plate under uniform load (Timoshenko coefficients), and the Scordelis–Lo roof (a curved
 /// rest state). Each run solves the course's problem with the `stvk` membrane plus the bending model, on the
-/// regular and the jittered triangulation; error = |w/w_ref − 1|.
+/// regular and the jittered triangulation; error = |w/w_ref − 1|. The clamped plate is clamped as the model can
+/// express it (plate_clamp_for: the director shells by their boundary clamp, the others by two held rows).
 
 #include <bendlab/study/study_problem.hpp>
 

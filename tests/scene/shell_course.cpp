@@ -1,12 +1,15 @@
 #include <bendlab/scene/shell_course.hpp>
 #include <bendlab/scene/sze_benchmarks.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <catch2/catch.hpp>
 
 #include <bendlab/common/error.hpp>
 #include <bendlab/mesh/shell_generators.hpp>
+#include <bendlab/mesh/topology.hpp>
 #include <bendlab/mesh/validate.hpp>
 
 using namespace bendlab;
@@ -43,7 +46,7 @@ TEST_CASE("shell course: KL-midedge simply supported plate converges at second o
   // term removed the rest is O(h³), at most half the n = 16 error of 0.54 %.
   double v[3];
   for (int k = 0; k < 3; ++k) {
-    const ShellResult r = solve_shell_problem(square_plate_problem(false, 4 << k), "KL-midedge");
+    const ShellResult r = solve_shell_problem(square_plate_problem(PlateSupport::Simple, 4 << k), "KL-midedge");
     REQUIRE(r.converged);
     v[k] = r.normalised;
   }
@@ -60,7 +63,7 @@ TEST_CASE("shell course: KP-linear simply supported plate converges at second or
   // (Timoshenko & Woinowsky-Krieger, Navier series; the brief's 0.00406): its O(h³) rest is ≲ ¼ of the n = 32 error.
   double v[3];
   for (int k = 0; k < 3; ++k) {
-    const ShellResult r = solve_shell_problem(square_plate_problem(false, 8 << k), "KP-linear");
+    const ShellResult r = solve_shell_problem(square_plate_problem(PlateSupport::Simple, 8 << k), "KP-linear");
     REQUIRE(r.converged);
     v[k] = r.normalised;
   }
@@ -74,8 +77,8 @@ TEST_CASE("shell course: KL-midedge clamped plate converges at first order to Ti
   // is O(h): measured 1.5438, 1.2622, 1.1282 at n = 8, 16, 32 (orders 1.05, 1.03). The order-1 extrapolation from
   // n = 8, 16 (measured 0.981) keeps an O(h²) term of the size of its distance to the n = 16, 32 extrapolation
   // (0.994): within 3 % of α = 0.001265319 (Taylor & Govindjee 2004).
-  const ShellResult coarse = solve_shell_problem(square_plate_problem(true, 8), "KL-midedge");
-  const ShellResult fine = solve_shell_problem(square_plate_problem(true, 16), "KL-midedge");
+  const ShellResult coarse = solve_shell_problem(square_plate_problem(PlateSupport::ClampTwoRows, 8), "KL-midedge");
+  const ShellResult fine = solve_shell_problem(square_plate_problem(PlateSupport::ClampTwoRows, 16), "KL-midedge");
   REQUIRE((coarse.converged && fine.converged));
   CHECK(fine.normalised > 1.0);  // too flexible, from above (the half clamp)
   CHECK(richardson(coarse.normalised, fine.normalised, 1.0) == Approx(1.0).margin(0.03));
@@ -163,14 +166,212 @@ TEST_CASE("shell course: COS00 limit-surface options are the complete shell, oth
   p.measured_partner = -1;
   const ShellResult one_point = solve_shell_problem(p, "KL-midedge");
   CHECK(two_point.value == Approx(one_point.value).epsilon(1e-4));
-  CHECK_THROWS_AS(pinched_cylinder_problem(4, TriangulationPattern::CrissCross), ParameterError);
 }
 
 TEST_CASE("shell course: a model that cannot be built for a problem is skipped with the reason", "[scene][shell-course]") {
-  const ShellResult grid = solve_shell_problem(square_plate_problem(false, 4), "BHW94");  // needs a quad grid
+  // BHW94 needs a quad grid.
+  const ShellResult grid = solve_shell_problem(square_plate_problem(PlateSupport::Simple, 4), "BHW94");
   CHECK_FALSE(grid.skipped.empty());
-  const ShellResult unknown = solve_shell_problem(square_plate_problem(false, 4), "no-such-model");
+  const ShellResult unknown =
+      solve_shell_problem(square_plate_problem(PlateSupport::Simple, 4), "no-such-model");
   CHECK_THAT(unknown.skipped, Catch::Contains("unknown model id"));
+}
+
+// ---- The director shells on the jittered and unstructured meshes --------------------------------------------
+//
+// The measured values quoted below are docs/results/shell_course.md's (KL-director-tan; -sin is the same to the
+// fourth digit on the plates, whose flat rest makes tan and sin agree to first order, and within 0.5 % on the
+// shells). Each test asserts, on both irregular meshes, that the error |w/w_ref − 1| falls between two sizes by at
+// least the factor of the order it is measured to have, less a margin, and a bound at the finer size that follows
+// from that order.
+
+namespace {
+
+const CourseMesh kIrregular[] = {CourseMesh::Jittered, CourseMesh::Unstructured};
+
+// The converged normalised value of the director shell on `problem`.
+double director_value(const ShellProblem& problem, const std::string& model = "KL-director-tan") {
+  const ShellResult r = solve_shell_problem(problem, model);
+  REQUIRE(r.skipped.empty());
+  REQUIRE(r.converged);
+  return r.normalised;
+}
+
+double error(double normalised) { return std::abs(normalised - 1.0); }
+
+}  // namespace
+
+TEST_CASE("shell course: the director shell's simply supported plate converges at second order on irregular meshes",
+          "[scene][shell-course]") {
+  // Positions held on the boundary, directors free. Measured at n = 8, 16, 32, 64: jittered 1.0543, 1.0148, 1.0041,
+  // 1.0009; unstructured 1.0445, 1.0110, 1.0027, 1.0007 — from above, the error falling 3.6–4.1× per halving
+  // (order 1.9–2.0, the director shell's O(h²) of docs/models.md), where KL-midedge stalls at 0.89 (jittered) and
+  // 0.96 (unstructured). Asserted from n = 16 to 32: from above, the error falling by at least 2^1.5 (order >= 1.5),
+  // and the order-2 extrapolation (measured 1.0005, 0.9999) within 0.2 % of Navier's α = 0.0040624: four times the
+  // larger measured deviation; what the h² term leaves is O(h³).
+  for (CourseMesh mesh : kIrregular) {
+    INFO(to_string(mesh));
+    const double coarse = director_value(square_plate_problem(PlateSupport::Simple, 16, mesh));
+    const double fine = director_value(square_plate_problem(PlateSupport::Simple, 32, mesh));
+    CHECK(fine > 1.0);
+    CHECK(error(fine) < error(coarse) / std::pow(2.0, 1.5));
+    CHECK(richardson(coarse, fine, 2.0) == Approx(1.0).margin(2e-3));
+  }
+}
+
+TEST_CASE("shell course: the director clamp (one row, boundary directors held) converges at second order",
+          "[scene][shell-course]") {
+  // PlateSupport::ClampEdges: the boundary vertices held and the boundary directors at rest, so the mid-edge normal
+  // on the edge is the plate's — the true clamp with one row, where the two-row hold of the position-only models
+  // is first order (the KL-midedge test above). Measured at n = 8, 16, 32, 64: jittered 1.3534, 1.0977, 1.0254,
+  // 1.0062; unstructured 1.2500, 1.0605, 1.0152, 1.0038 — from above, the error falling 3.6–4.1× per halving.
+  // Asserted from n = 16 to 32: from above, falling by at least 2^1.5, and the order-2 extrapolation (measured
+  // 1.0013, 1.0001) within 0.5 % of α = 0.001265319 (Taylor & Govindjee 2004): four times the larger deviation.
+  for (CourseMesh mesh : kIrregular) {
+    INFO(to_string(mesh));
+    const double coarse = director_value(square_plate_problem(PlateSupport::ClampEdges, 16, mesh));
+    const double fine = director_value(square_plate_problem(PlateSupport::ClampEdges, 32, mesh));
+    CHECK(fine > 1.0);
+    CHECK(error(fine) < error(coarse) / std::pow(2.0, 1.5));
+    CHECK(richardson(coarse, fine, 2.0) == Approx(1.0).margin(5e-3));
+  }
+}
+
+TEST_CASE("shell course: the director shell's Scordelis-Lo roof converges to the Kirchhoff-Love value on irregular "
+          "meshes", "[scene][shell-course][slow]") {
+  // Diaphragms and the axial gauge hold positions only; directors free. Measured at n = 16, 32, 64: jittered 0.9583,
+  // 0.9887, 0.9970; unstructured 0.9795, 0.9947, 0.9986 — from below, the error falling 3.7–3.9× per halving
+  // (order 1.9–2.0), where KL-midedge is 0.934 and 0.93 at n = 32 and still 7 % low. Asserted from n = 16 to 32:
+  // from below, falling by at least 2^1.5, and the order-2 extrapolation (measured 0.9988, 0.9998) within 0.5 % of
+  // 0.3006: four times the larger deviation.
+  for (CourseMesh mesh : kIrregular) {
+    INFO(to_string(mesh));
+    const double coarse = director_value(scordelis_lo_problem(16, mesh));
+    const double fine = director_value(scordelis_lo_problem(32, mesh));
+    CHECK(fine < 1.0);
+    CHECK(error(fine) < error(coarse) / std::pow(2.0, 1.5));
+    CHECK(richardson(coarse, fine, 2.0) == Approx(1.0).margin(5e-3));
+  }
+}
+
+TEST_CASE("shell course: the director shell's pinched cylinder converges from above on irregular meshes",
+          "[scene][shell-course][slow]") {
+  // Diaphragms hold positions only, directors free; point loads at vertices exactly at the load points. Measured at
+  // n = 16, 32, 64: jittered 1.2673, 1.1212, 1.0420; unstructured 1.2242, 1.0872, 1.0311 — from above (minimising
+  // over the directors can only lower the energy of KL-midedge's fixed bisector, so the shell is more flexible
+  // still than KL-midedge, which is 1.0583 at n = 32 on the regular mesh), the error falling 2.2–2.6× from 16 to
+  // 32 and 2.8–2.9× from 32 to 64: the order rises (1.1–1.4, then 1.5) while the bending boundary layer of width
+  // √(Rt) = 30 is resolved. KL-midedge on the jittered mesh passes 1 and keeps falling (0.975 at n = 64).
+  // Asserted from n = 16 to 32: from above, the error falling by at least 2 (order >= 1, the smaller measured
+  // order less its margin), so below half the n = 16 error of 27 %: the n = 32 value within 15 %.
+  for (CourseMesh mesh : kIrregular) {
+    INFO(to_string(mesh));
+    const double coarse = director_value(pinched_cylinder_problem(16, mesh));
+    const double fine = director_value(pinched_cylinder_problem(32, mesh));
+    CHECK(fine > 1.0);
+    CHECK(error(fine) < error(coarse) / 2.0);
+    CHECK(error(fine) < 0.15);
+  }
+}
+
+TEST_CASE("shell course: the director shells' pinched hemisphere converges within the reference's spread",
+          "[scene][shell-course]") {
+  // Free equator and hole, gauge DOFs only. Measured (tan) at n = 8, 16, 32, 64: jittered 1.0509, 1.0070, 0.9940,
+  // 0.9940; unstructured 1.0348, 1.0050, 0.9946, 0.9945 — a limit of 0.9945 × 0.094 = 0.0935, between 0.094 (the
+  // closed hemisphere, MacNeal & Harder) and the 0.093–0.0924 others give for the 18° hole. Towards it the error
+  // falls 4.6× and 3.8× from n = 8 to 16, towards 0.094 7.3× and 7.0× (the values cross the limit's 0.55 % gap).
+  // KL-midedge is 0.94 (jittered) and 0.87 (unstructured) at n = 16 and does not approach it. Asserted for tan and
+  // sin (sin 1.0631 → 1.0098 jittered, 1.0436 → 1.0071 unstructured) from n = 8 to 16: the error against 0.094
+  // falling by at least 2^1.5 (the slower order-2 fall towards the limit, less its margin), and at n = 16 within the
+  // reference's 2 % spread.
+  for (CourseMesh mesh : kIrregular)
+    for (const char* model : {"KL-director-tan", "KL-director-sin"}) {
+      INFO(to_string(mesh) << ", " << model);
+      const double coarse = director_value(pinched_hemisphere_problem(8, mesh), model);
+      const double fine = director_value(pinched_hemisphere_problem(16, mesh), model);
+      CHECK(error(fine) < error(coarse) / std::pow(2.0, 1.5));
+      CHECK(error(fine) < 0.02);
+    }
+}
+
+TEST_CASE("shell course: supports by model — the director clamp, and its refusal by the position-only models",
+          "[scene][shell-course]") {
+  CHECK(plate_clamp_for("KL-director-tan") == PlateSupport::ClampEdges);
+  CHECK(plate_clamp_for("KL-director-sin") == PlateSupport::ClampEdges);
+  CHECK(plate_clamp_for("KL-midedge") == PlateSupport::ClampTwoRows);
+  CHECK(plate_clamp_for("COS00") == PlateSupport::ClampTwoRows);
+  CHECK_THROWS_AS(plate_clamp_for("no-such-model"), ParameterError);
+  for (CourseMesh mesh : {CourseMesh::Regular, CourseMesh::Jittered, CourseMesh::Unstructured}) {
+    INFO(to_string(mesh));
+    const ShellProblem clamped = square_plate_problem(PlateSupport::ClampEdges, 4, mesh);
+    const ShellProblem simple = square_plate_problem(PlateSupport::Simple, 4, mesh);
+    const MeshTopology topology = build_topology(clamped.mesh.F, clamped.mesh.num_vertices());
+    // Every boundary edge is clamped, and the same mesh and held positions as the simple support.
+    CHECK(clamped.clamped_edges == topology.boundary_edges);
+    CHECK(clamped.fixed_dofs == simple.fixed_dofs);
+    CHECK(simple.clamped_edges.empty());
+    // The free unknowns: the positions of the interior vertices and the directors of every edge, less the
+    // clamped ones — a director clamp holds one director per boundary edge and nothing else.
+    const int interior_vertices = clamped.mesh.num_vertices() - static_cast<int>(topology.boundary_edges.size());
+    const int edges = static_cast<int>(topology.edges.size());
+    const ShellResult on_clamp = solve_shell_problem(clamped, "KL-director-tan");
+    const ShellResult on_simple = solve_shell_problem(simple, "KL-director-tan");
+    CHECK(on_clamp.num_free_dofs == 3 * interior_vertices + edges - static_cast<int>(topology.boundary_edges.size()));
+    CHECK(on_simple.num_free_dofs == 3 * interior_vertices + edges);
+    CHECK(on_clamp.value < on_simple.value);  // the clamp is stiffer
+    // A model that holds only positions on a boundary edge is refused by name, not solved as a simple support.
+    for (const char* model : {"KL-midedge", "GH+03", "COS00"}) {
+      const ShellResult refused = solve_shell_problem(clamped, model, shell_solve_options_for(model));
+      CHECK_THAT(refused.skipped, Catch::Contains(model) && Catch::Contains("tangent plane"));
+    }
+  }
+}
+
+TEST_CASE("shell course: the unstructured meshes put loaded, measured and held vertices on their points and lines",
+          "[scene][shell-course]") {
+  // Plate: the centre is a vertex (a fixed point of the Delaunay mesh); the held vertices are on the outline.
+  const ShellProblem plate = square_plate_problem(PlateSupport::Simple, 8, CourseMesh::Unstructured);
+  CHECK(plate.pattern == "unstructured");
+  CHECK(plate.mesh.V.row(plate.measured_vertex) == Eigen::RowVector3d(0.5, 0.5, 0.0));
+  for (std::size_t k = 0; k < plate.fixed_dofs.size(); ++k) {
+    const Eigen::RowVector3d x = plate.mesh.V.row(plate.fixed_dofs[k] / 3);
+    CHECK(std::min({x[0], 1.0 - x[0], x[1], 1.0 - x[1]}) == Approx(0.0).margin(1e-15));
+  }
+  CHECK_NOTHROW(validate_mesh(plate.mesh));
+  // Scordelis–Lo: the measured vertex at the free edge's midpoint (an even number of boundary segments), the
+  // diaphragm vertices on the ends, and one axial gauge DOF.
+  const ShellProblem roof = scordelis_lo_problem(8, CourseMesh::Unstructured);
+  const double angle = 40.0 * std::numbers::pi / 180.0;
+  const Eigen::RowVector3d midpoint(25.0 * std::sin(angle), 0.0, 25.0 * std::cos(angle));
+  CHECK((roof.mesh.V.row(roof.measured_vertex) - midpoint).norm() < 1e-13);
+  int axial = 0;
+  for (int d : roof.fixed_dofs) {
+    if (d % 3 == 1) ++axial;
+    else CHECK(std::abs(roof.mesh.V(d / 3, 1)) == Approx(25.0).epsilon(1e-15));  // u_x, u_z on y = ±L/2
+  }
+  CHECK(axial == 1);
+  // Pinched cylinder: the loaded vertices exactly at the load points, the diaphragms on the rims.
+  const ShellProblem cylinder = pinched_cylinder_problem(8, CourseMesh::Unstructured);
+  CHECK(cylinder.mesh.V.row(cylinder.measured_vertex) == Eigen::RowVector3d(300.0, 0.0, 300.0));
+  CHECK(cylinder.mesh.V.row(cylinder.measured_partner) == Eigen::RowVector3d(-300.0, 0.0, 300.0));
+  CHECK(cylinder.load[3 * cylinder.measured_vertex] == -1.0);
+  CHECK(cylinder.load[3 * cylinder.measured_partner] == 1.0);
+  for (int d : cylinder.fixed_dofs)
+    if (d != 3 * cylinder.measured_vertex + 2)  // u_z at the load point is the axial gauge
+      CHECK((cylinder.mesh.V(d / 3, 2) == 0.0 || cylinder.mesh.V(d / 3, 2) == 600.0));
+  CHECK_NOTHROW(validate_mesh(cylinder.mesh));
+  // Pinched hemisphere: the four loads on the axes, the rim gauge vertices at azimuth 0° and 90°.
+  const ShellProblem band = pinched_hemisphere_problem(8, CourseMesh::Unstructured);
+  CHECK(band.mesh.V.row(band.measured_vertex) == Eigen::RowVector3d(10.0, 0.0, 0.0));
+  CHECK(band.mesh.V.row(band.measured_partner) == Eigen::RowVector3d(-10.0, 0.0, 0.0));
+  const double hole = 18.0 * std::numbers::pi / 180.0;
+  const Eigen::RowVector3d rim_east = band.mesh.V.row(band.fixed_dofs[2] / 3);
+  const Eigen::RowVector3d rim_north = band.mesh.V.row(band.fixed_dofs[4] / 3);
+  CHECK((rim_east - Eigen::RowVector3d(10.0 * std::sin(hole), 0.0, 10.0 * std::cos(hole))).norm() < 1e-13);
+  CHECK((rim_north - Eigen::RowVector3d(0.0, 10.0 * std::sin(hole), 10.0 * std::cos(hole))).norm() < 1e-13);
+  CHECK_THROWS_AS(pinched_hemisphere_problem(3, CourseMesh::Unstructured), ParameterError);
+  CHECK(course_mesh_from_string("unstructured") == CourseMesh::Unstructured);
+  CHECK_THROWS_AS(course_mesh_from_string("criss-cross"), ParameterError);
 }
 
 TEST_CASE("Sze cantilever: KL-midedge reproduces the tabulated load path", "[scene][sze]") {
