@@ -100,16 +100,9 @@ void require_boundary_clamp(const ShellProblem& problem, const std::vector<std::
   }
 }
 
-// The limit point of vertex v as weights on the control vertices (loop_patch.hpp): v is corner 0, 1 or 2 of any
-// incident face, parameter (0,0), (1,0) or (0,1).
-LimitPointWeights vertex_limit_weights(const TriangleMesh& mesh, const MeshTopology& topology, int v) {
-  const int f = topology.vertex_faces[v].front();
-  const int corner = mesh.F(f, 0) == v ? 0 : mesh.F(f, 1) == v ? 1 : 2;
-  return loop_limit_point(mesh, topology, f, corner == 1 ? 1.0 : 0.0, corner == 2 ? 1.0 : 0.0);
-}
-
 // Sᵀf (ShellSolveOptions::limit_surface): every force of a vertex with a free loaded component moved to that
-// vertex's limit point, i.e. spread over its control vertices with the limit weights.
+// vertex's limit point, i.e. spread over its control vertices with the limit weights (loop_vertex_limit_position:
+// Loop's limit mask, exact at every valence, as the unstructured meshes need).
 Eigen::VectorXd load_on_limit_surface(const TriangleMesh& mesh, const MeshTopology& topology,
                                       const Eigen::VectorXd& load, const std::vector<int>& fixed_dofs) {
   std::vector<char> fixed(load.size(), 0);
@@ -120,9 +113,9 @@ Eigen::VectorXd load_on_limit_surface(const TriangleMesh& mesh, const MeshTopolo
     bool works = false;
     for (int c = 0; c < 3; ++c) works = works || (f[c] != 0.0 && !fixed[3 * v + c]);
     if (!works) continue;
-    const LimitPointWeights w = vertex_limit_weights(mesh, topology, v);
+    const LimitPositionWeights w = loop_vertex_limit_position(mesh, topology, v);
     out.segment<3>(3 * v) -= f;
-    for (std::size_t k = 0; k < w.vertices.size(); ++k) out.segment<3>(3 * w.vertices[k]) += w.weights(0, k) * f;
+    for (std::size_t k = 0; k < w.vertices.size(); ++k) out.segment<3>(3 * w.vertices[k]) += w.weights[k] * f;
   }
   return out;
 }
@@ -369,9 +362,9 @@ ShellResult solve_shell_problem(const ShellProblem& problem, const std::string& 
   const Eigen::VectorXd u = (x - rest) / options.load_factor;
   const auto displacement = [&](int v) -> Eigen::Vector3d {
     if (!options.limit_surface) return u.segment<3>(3 * v);
-    const LimitPointWeights w = vertex_limit_weights(problem.mesh, topology, v);
+    const LimitPositionWeights w = loop_vertex_limit_position(problem.mesh, topology, v);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < w.vertices.size(); ++k) sum += w.weights(0, k) * u.segment<3>(3 * w.vertices[k]);
+    for (std::size_t k = 0; k < w.vertices.size(); ++k) sum += w.weights[k] * u.segment<3>(3 * w.vertices[k]);
     return sum;
   };
   const Eigen::Vector3d measured = problem.measured_partner < 0

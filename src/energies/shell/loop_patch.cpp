@@ -145,6 +145,16 @@ std::optional<std::array<int, 12>> regular_patch(const MeshTopology& t, const Co
   return p;
 }
 
+// The weight β of Loop's vertex rule at valence n (subdivide).
+double loop_beta(double n) {
+  return (5.0 / 8.0 - std::pow(3.0 / 8.0 + 0.25 * std::cos(2.0 * std::numbers::pi / n), 2)) / n;
+}
+
+// The valence of a mesh vertex in its closed control-net fan: a boundary vertex gains its two ghosts.
+int closed_valence(const MeshTopology& topology, int vertex) {
+  return static_cast<int>(topology.one_rings[vertex].size()) + (topology.is_boundary_vertex[vertex] ? 2 : 0);
+}
+
 // One Loop subdivision step of the net (Loop 1987): vertex points (1 − nβ)x + βΣ neighbours with
 // β = (5/8 − (3/8 + cos(2π/n)/4)²)/n, edge points 3/8 (ends) + 1/8 (apexes); each face splits into four,
 // child 4f + k: the corner children at a, b, c (k = 0, 1, 2) and the central one (k = 3).
@@ -159,7 +169,7 @@ ControlNet subdivide(const ControlNet& net, const MeshTopology& t) {
     const std::vector<int>& ring = t.one_rings[v];
     if (!std::all_of(ring.begin(), ring.end(), [&](int r) { return net.valid[r] != 0; })) continue;
     const double n = static_cast<double>(ring.size());
-    const double beta = (5.0 / 8.0 - std::pow(3.0 / 8.0 + 0.25 * std::cos(2.0 * std::numbers::pi / n), 2)) / n;
+    const double beta = loop_beta(n);
     out.weights.row(v) = (1.0 - n * beta) * net.weights.row(v);
     for (int r : ring) out.weights.row(v) += beta * net.weights.row(r);
     out.valid[v] = 1;
@@ -200,6 +210,17 @@ LimitPointWeights loop_limit_point(const TriangleMesh& mesh, const MeshTopology&
   if (!(v >= -kSlack && w >= -kSlack && v + w <= 1.0 + kSlack))
     throw MeshError(detail::concat("COS00: point (v, w) = (", v, ", ", w, ") of face ", face,
                                    " is outside the triangle v >= 0, w >= 0, v + w <= 1"));
+  // An irregular corner is never in a regular patch: subdividing towards it would only multiply the net by 4 per
+  // level (to ~10⁸ faces at the last level) before failing.
+  for (int k = 0; k < 3; ++k) {
+    const bool at_corner = (k == 0 && v == 0.0 && w == 0.0) || (k == 1 && v == 1.0 && w == 0.0) ||
+                           (k == 2 && v == 0.0 && w == 1.0);
+    if (at_corner && closed_valence(topology, mesh.F(face, k)) != 6)
+      throw MeshError(detail::concat("COS00: the point (", v, ", ", w, ") of face ", face, " is its irregular corner ",
+                                     mesh.F(face, k), " (valence ", closed_valence(topology, mesh.F(face, k)),
+                                     "), where the parametric derivatives are singular; its limit position is "
+                                     "loop_vertex_limit_position's"));
+  }
   LimitPointWeights result;
   int current = 0;
   ControlNet net = initial_net(mesh, topology, face, result.vertices, current);
@@ -252,6 +273,27 @@ LimitPointWeights loop_limit_point(const TriangleMesh& mesh, const MeshTopology&
   throw MeshError(detail::concat("COS00: the point of face ", face, " is within 2^-", kMaxLevels,
                                  " of an irregular vertex; no regular patch contains it (use a quadrature point "
                                  "inside the face)"));
+}
+
+LimitPositionWeights loop_vertex_limit_position(const TriangleMesh& mesh, const MeshTopology& topology, int vertex) {
+  if (vertex < 0 || vertex >= mesh.num_vertices() || topology.vertex_faces[vertex].empty())
+    throw MeshError(detail::concat("COS00: vertex ", vertex, " does not exist or has no face"));
+  // The control net of any face at the vertex holds its whole closed fan (initial_net: every face at each corner,
+  // and the ghosts of a boundary corner).
+  LimitPositionWeights result;
+  int unused = 0;
+  const ControlNet net = initial_net(mesh, topology, topology.vertex_faces[vertex].front(), result.vertices, unused);
+  const MeshTopology t = net_topology(net);
+  const int centre = static_cast<int>(std::lower_bound(result.vertices.begin(), result.vertices.end(), vertex) -
+                                      result.vertices.begin());
+  if (t.is_boundary_vertex[centre])
+    throw PreconditionError("COS00: the control net of a vertex does not close its fan (a bug)");
+  const std::vector<int>& ring = t.one_rings[centre];
+  const double n = static_cast<double>(ring.size());
+  const double chi = 1.0 / (n + 3.0 / (8.0 * loop_beta(n)));
+  result.weights = (1.0 - n * chi) * net.weights.row(centre);
+  for (int r : ring) result.weights += chi * net.weights.row(r);
+  return result;
 }
 
 }  // namespace bendlab

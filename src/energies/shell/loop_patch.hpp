@@ -45,9 +45,22 @@ struct LimitPointWeights {
 
 /// The limit-surface weights at parameter (v, w) of face `face` of `mesh` (topology `topology` of the same mesh).
 /// Throws MeshError naming the face when (v, w) is outside the triangle, when a corner has valence > 12 (or a
-/// boundary corner is not a simple fan), or when the point is so close to an irregular vertex that 12 subdivision
-/// steps do not separate it.
+/// boundary corner is not a simple fan), when (v, w) is an irregular corner itself (no patch contains it and its
+/// parametric derivatives are singular: its position is loop_vertex_limit_position's), or when the point is so
+/// close to an irregular vertex that 12 subdivision steps do not separate it.
 LimitPointWeights loop_limit_point(const TriangleMesh& mesh, const MeshTopology& topology, int face, double v,
                                    double w);
+
+/// The limit position of a mesh vertex as weights on the mesh vertices (ascending `vertices`, one row `weights`):
+/// Loop's limit mask x∞ = (1 − nχ) x + χ Σ ring, χ = 1/(n + 3/(8β)), β the vertex rule's weight (subdivide), over
+/// the vertex's closed fan — the ring of an interior vertex, or of a boundary vertex closed by the ghosts of
+/// loop_limit_point (valence = ring + 2). Exact at every valence (the left eigenvector of the subdivision matrix
+/// for eigenvalue 1); at valence 6 it is loop_limit_point at the corner, (6x + Σ ring)/12. Throws what
+/// loop_limit_point throws for the vertex's fan (valence > 12, not a simple fan).
+struct LimitPositionWeights {
+  std::vector<int> vertices;
+  Eigen::RowVectorXd weights;  ///< sums to 1
+};
+LimitPositionWeights loop_vertex_limit_position(const TriangleMesh& mesh, const MeshTopology& topology, int vertex);
 
 }  // namespace bendlab

@@ -75,6 +75,85 @@ TEST_CASE("COS00 limit weights: regular faces take 12 vertices, irregular ones l
   CHECK_THROWS_AS(loop_limit_point(sheet, t, sheet.num_faces(), 0.2, 0.2), MeshError);
 }
 
+namespace {
+
+// The limit of a vertex under repeated Loop subdivision of its closed one-ring alone (independently of the library:
+// the vertex rule (1 − nβ)x + βΣx_i and the edge rule 3/8(x + x_i) + 1/8(x_{i−1} + x_{i+1}) map the ring onto
+// itself; its differences shrink geometrically, so 200 steps reach round-off).
+Eigen::Vector3d limit_by_subdivision(Eigen::Vector3d x, std::vector<Eigen::Vector3d> ring) {
+  const int n = static_cast<int>(ring.size());
+  const double beta = (5.0 / 8.0 - std::pow(3.0 / 8.0 + 0.25 * std::cos(2.0 * std::numbers::pi / n), 2)) / n;
+  for (int step = 0; step < 200; ++step) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& r : ring) sum += r;
+    std::vector<Eigen::Vector3d> next(n);
+    for (int i = 0; i < n; ++i)
+      next[i] = 0.375 * (x + ring[i]) + 0.125 * (ring[(i + n - 1) % n] + ring[(i + 1) % n]);
+    x = (1.0 - n * beta) * x + beta * sum;
+    ring = next;
+  }
+  return x;
+}
+
+Eigen::Vector3d apply(const LimitPositionWeights& lw, const TriangleMesh& mesh) {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < lw.vertices.size(); ++k)
+    x += lw.weights[static_cast<int>(k)] * mesh.V.row(lw.vertices[k]).transpose();
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("COS00 vertex limit positions: Loop's limit mask at every valence, boundary ghosts included",
+          "[energies][shell]") {
+  // Valence 6 (interior, and straight boundary edges closed by two ghosts): the same as the regular patch at the
+  // corner, to round-off.
+  TriangleMesh sheet = make_rectangle(1.0, 1.0, 5, 5);
+  for (int v = 0; v < sheet.num_vertices(); ++v)
+    sheet.V(v, 2) = sheet.V(v, 0) * sheet.V(v, 0) + 0.3 * sheet.V(v, 1) + sheet.V(v, 0) * sheet.V(v, 1);
+  const MeshTopology t = build_topology(sheet.F, sheet.num_vertices());
+  int regular = 0;
+  for (int v = 0; v < sheet.num_vertices(); ++v) {
+    const LimitPositionWeights lw = loop_vertex_limit_position(sheet, t, v);
+    CHECK(lw.weights.sum() == Approx(1.0).epsilon(1e-14));
+    const int valence = static_cast<int>(t.one_rings[v].size()) + (t.is_boundary_vertex[v] ? 2 : 0);
+    if (valence != 6) continue;
+    const int f = t.vertex_faces[v].front();
+    const int corner = sheet.F(f, 0) == v ? 0 : sheet.F(f, 1) == v ? 1 : 2;
+    const LimitPointWeights patch = loop_limit_point(sheet, t, f, corner == 1 ? 1.0 : 0.0, corner == 2 ? 1.0 : 0.0);
+    const Eigen::Vector3d from_patch = evaluate(patch, as_dof_vector(sheet.V)).col(0);
+    CHECK((apply(lw, sheet) - from_patch).norm() < 1e-14);
+    ++regular;
+  }
+  CHECK(regular == 36 - 4);  // all but the corners: 3 + 2 ghosts on the diagonal's two, 2 + 2 on the others
+  // The corner (0, 0) of the regular pattern: ring (1,0), (1,1), (0,1) and the ghosts across its two boundary edges,
+  // x00 + x01 − x11 and x00 + x10 − x11 (the header's point reflection): valence 5.
+  const auto node = [&](int i, int j) { return Eigen::Vector3d(sheet.V.row(j * 6 + i).transpose()); };
+  const Eigen::Vector3d x00 = node(0, 0), x10 = node(1, 0), x11 = node(1, 1), x01 = node(0, 1);
+  const Eigen::Vector3d corner_limit = limit_by_subdivision(x00, {x10, x11, x01, x00 + x01 - x11, x00 + x10 - x11});
+  CHECK((apply(loop_vertex_limit_position(sheet, t, 0), sheet) - corner_limit).norm() < 1e-13);
+  // An interior vertex of valence 5 (the icosphere's): the mask is the limit of subdivision.
+  const TriangleMesh sphere = make_icosphere(1.0, 1);
+  const MeshTopology ts = build_topology(sphere.F, sphere.num_vertices());
+  int irregular = 0;
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    if (ts.one_rings[v].size() == 6) continue;
+    std::vector<Eigen::Vector3d> ring;
+    for (int r : ts.one_rings[v]) ring.push_back(sphere.V.row(r).transpose());
+    const Eigen::Vector3d expected = limit_by_subdivision(sphere.V.row(v).transpose(), ring);
+    CHECK((apply(loop_vertex_limit_position(sphere, ts, v), sphere) - expected).norm() < 1e-13);
+    ++irregular;
+  }
+  CHECK(irregular == 12);
+  // The corner point of a face at an irregular vertex is refused at once (it used to subdivide 12 levels, 4× the
+  // net per level, out of memory), pointing to the mask.
+  const int f = ts.vertex_faces[0].front();
+  const int k = sphere.F(f, 0) == 0 ? 0 : sphere.F(f, 1) == 0 ? 1 : 2;
+  REQUIRE(ts.one_rings[0].size() == 5);
+  CHECK_THROWS_WITH(loop_limit_point(sphere, ts, f, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0),
+                    Catch::Contains("loop_vertex_limit_position"));
+}
+
 TEST_CASE("COS00 limit weights: constants and affine fields reproduced, C1 across every edge", "[energies][shell]") {
   std::mt19937 rng(11);
   for (const TriangleMesh& mesh : test_meshes()) {
