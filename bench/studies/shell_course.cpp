@@ -104,17 +104,35 @@ std::string reading(const std::string& path) {
   return text.str() + "\n";
 }
 
-// One line of the convergence summary: the two finest runs of a model on a series, the factor by which the error
-// |v − 1| fell between them and the order log2 of that factor (per halving of h).
+// One line of the convergence summary from the three finest runs v1, v2, v3 (n, 2n, 4n when the resolutions
+// double): the two finest values; the factor by which the error |v − 1| fell between them and its order
+// log(factor)/log(n ratio), marked when the values cross 1 (then the factor says nothing about convergence); and,
+// without the reference, the order of the differences log(|v2 − v1|/|v3 − v2|)/log 2 and the limit they
+// extrapolate to, v3 + (v3 − v2)/(2^p − 1) — or "not monotone" when the differences change sign ("–" unless the
+// three resolutions double).
 std::string summary_row(const std::string& label, const std::string& model, const std::vector<Run>& runs) {
   if (runs.size() < 2) return {};
   const Run& coarse = runs[runs.size() - 2];
   const Run& fine = runs.back();
   const double e0 = std::abs(coarse.normalised - 1.0), e1 = std::abs(fine.normalised - 1.0);
   const double factor = e0 / e1, order = std::log(factor) / std::log(static_cast<double>(fine.n) / coarse.n);
-  char row[240];
-  std::snprintf(row, sizeof row, "| %s | %s | %.4f (n = %d) | %.4f (n = %d) | %.2f | %.2f |\n", label.c_str(),
-                model.c_str(), coarse.normalised, coarse.n, fine.normalised, fine.n, factor, order);
+  const bool crossed = (coarse.normalised - 1.0) * (fine.normalised - 1.0) < 0.0;
+  char self[96] = "–";
+  const bool doubling = runs.size() >= 3 && coarse.n == 2 * runs[runs.size() - 3].n && fine.n == 2 * coarse.n;
+  if (doubling) {
+    const double d1 = coarse.normalised - runs[runs.size() - 3].normalised, d2 = fine.normalised - coarse.normalised;
+    const double p = std::log2(std::abs(d1) / std::abs(d2));
+    if (d1 * d2 <= 0.0)
+      std::snprintf(self, sizeof self, "not monotone");
+    else if (p > 0.0)
+      std::snprintf(self, sizeof self, "%.2f → %.4f", p, fine.normalised + d2 / (std::pow(2.0, p) - 1.0));
+    else
+      std::snprintf(self, sizeof self, "%.2f (diverging)", p);
+  }
+  char row[320];
+  std::snprintf(row, sizeof row, "| %s | %s | %.4f (n = %d) | %.4f (n = %d) | %.2f | %.2f%s | %s |\n", label.c_str(),
+                model.c_str(), coarse.normalised, coarse.n, fine.normalised, fine.n, factor, order,
+                crossed ? " (crossed 1)" : "", self);
   return row;
 }
 
@@ -227,9 +245,12 @@ int main(int argc, char** argv) {
                 "end; %.0f s wall for the whole run.\n\n",
                 load_before, load_after, wall);
   md << machine;
-  md << "## Observed convergence\n\nThe two finest converged runs of each model on each series, the factor by "
-        "which the error |normalised − 1| fell between them and the order log(factor)/log(n ratio) (computed from "
-        "the tables below).\n\n| series | model | coarser | finer | factor | order |\n|---|---|---|---|---|---|\n"
+  md << "## Observed convergence\n\nComputed from the tables below: the two finest converged runs of each model on "
+        "each series; the factor by which the error |normalised − 1| fell between them and its order "
+        "log(factor)/log(n ratio), marked where the values crossed 1; and, from the three finest runs without the "
+        "reference, the order p of their differences and the limit it extrapolates to (v + Δv/(2^p − 1)), or "
+        "\"not monotone\".\n\n| series | model | coarser | finer | error factor | order | differences: order → "
+        "limit |\n|---|---|---|---|---|---|---|\n"
      << summary.str() << "\n"
      << tables.str();
   return 0;
