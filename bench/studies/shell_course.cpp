@@ -127,7 +127,7 @@ std::string summary_row(const std::string& label, const std::string& model, cons
     else if (p > 0.0)
       std::snprintf(self, sizeof self, "%.2f → %.4f", p, fine.normalised + d2 / (std::pow(2.0, p) - 1.0));
     else
-      std::snprintf(self, sizeof self, "%.2f (diverging)", p);
+      std::snprintf(self, sizeof self, "%.2f (differences growing)", p);
   }
   char row[320];
   std::snprintf(row, sizeof row, "| %s | %s | %.4f (n = %d) | %.4f (n = %d) | %.2f | %.2f%s | %s |\n", label.c_str(),

@@ -205,8 +205,8 @@ TEST_CASE("shell course: the director shell's simply supported plate converges a
           "[scene][shell-course]") {
   // Positions held on the boundary, directors free. Measured at n = 8, 16, 32, 64: jittered 1.0543, 1.0148, 1.0041,
   // 1.0009; unstructured 1.0445, 1.0110, 1.0027, 1.0007 — from above, the error falling 3.6–4.1× per halving
-  // (order 1.9–2.0, the director shell's O(h²) of docs/models.md), where KL-midedge stalls at 0.89 (jittered) and
-  // 0.96 (unstructured). Asserted from n = 16 to 32: from above, the error falling by at least 2^1.5 (order >= 1.5),
+  // (order 1.9–2.1, the director shell's O(h²) of docs/models.md), where KL-midedge stalls at 0.89–0.91 (jittered)
+  // and 0.94 (unstructured). Asserted from n = 16 to 32: from above, the error falling by at least 2^1.5 (order >= 1.5),
   // and the order-2 extrapolation (measured 1.0005, 0.9999) within 0.2 % of Navier's α = 0.0040624: four times the
   // larger measured deviation; what the h² term leaves is O(h³).
   for (CourseMesh mesh : kIrregular) {
@@ -238,10 +238,10 @@ TEST_CASE("shell course: the director clamp (one row, boundary directors held) c
 }
 
 TEST_CASE("shell course: the director shell's Scordelis-Lo roof converges to the Kirchhoff-Love value on irregular "
-          "meshes", "[scene][shell-course][slow]") {
+          "meshes", "[scene][shell-course]") {
   // Diaphragms and the axial gauge hold positions only; directors free. Measured at n = 16, 32, 64: jittered 0.9583,
   // 0.9887, 0.9970; unstructured 0.9795, 0.9947, 0.9986 — from below, the error falling 3.7–3.9× per halving
-  // (order 1.9–2.0), where KL-midedge is 0.934 and 0.93 at n = 32 and still 7 % low. Asserted from n = 16 to 32:
+  // (order 1.9–2.0), where KL-midedge is 0.934 and 0.938 at n = 32, 0.938 and 0.945 at n = 64. Asserted from n = 16 to 32:
   // from below, falling by at least 2^1.5, and the order-2 extrapolation (measured 0.9988, 0.9998) within 0.5 % of
   // 0.3006: four times the larger deviation.
   for (CourseMesh mesh : kIrregular) {
@@ -257,13 +257,14 @@ TEST_CASE("shell course: the director shell's Scordelis-Lo roof converges to the
 TEST_CASE("shell course: the director shell's pinched cylinder converges from above on irregular meshes",
           "[scene][shell-course][slow]") {
   // Diaphragms hold positions only, directors free; point loads at vertices exactly at the load points. Measured at
-  // n = 16, 32, 64: jittered 1.2673, 1.1212, 1.0420; unstructured 1.2242, 1.0872, 1.0311 — from above (minimising
-  // over the directors can only lower the energy of KL-midedge's fixed bisector, so the shell is more flexible
-  // still than KL-midedge, which is 1.0583 at n = 32 on the regular mesh), the error falling 2.2–2.6× from 16 to
-  // 32 and 2.8–2.9× from 32 to 64: the order rises (1.1–1.4, then 1.5) while the bending boundary layer of width
-  // √(Rt) = 30 is resolved. KL-midedge on the jittered mesh passes 1 and keeps falling (0.975 at n = 64).
+  // n = 16, 32, 64, 128: jittered 1.2673, 1.1212, 1.0421, 1.0148; unstructured 1.2242, 1.0872, 1.0311, 1.0102 —
+  // from above (minimising over the directors can only lower KL-midedge's energy at given positions, so the shell
+  // is more flexible still than KL-midedge, 1.0586 at n = 32 on the regular mesh), the error falling 2.2–2.6× from
+  // 16 to 32 and 2.8–2.9× from 32 to 64: the order rises while the bending boundary layer of width √(Rt) = 30 is
+  // resolved; the differences through n = 32, 64, 128 fall at order 1.54 and 1.42 towards 1.0004 and 0.9978
+  // (docs/results/shell_course.md). KL-midedge on these meshes passes 1 and keeps falling (0.975, 0.984 at n = 64).
   // Asserted from n = 16 to 32: from above, the error falling by at least 2 (order >= 1, the smaller measured
-  // order less its margin), so below half the n = 16 error of 27 %: the n = 32 value within 15 %.
+  // order 1.14 less its margin), so below half the n = 16 error of 27 %: the n = 32 value within 15 %.
   for (CourseMesh mesh : kIrregular) {
     INFO(to_string(mesh));
     const double coarse = director_value(pinched_cylinder_problem(16, mesh));
