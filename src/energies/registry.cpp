@@ -210,6 +210,7 @@ std::vector<ModelInfo>& mutable_registry() {
           "one-point quadrature; bending only: pair it with a membrane (COS00-membrane for the full shell, or stvk); "
           "boundary: reflected ghost vertices (pin the boundary: simply supported; also the next row: clamped)",
        .make = make_subdivision_bending_term,
+       .control_net = true,
        .consistency = MeshConsistency::RegularMeshes},
       {.id = "COS00-membrane",
        .name = "Loop-subdivision thin shell membrane (StVK on the limit surface's metric)",
@@ -217,7 +218,8 @@ std::vector<ModelInfo>& mutable_registry() {
        .stencil = "Loop patch: face control net (12 vertices regular, N+6 with one valence-N corner)",
        .citation = "Cirak, Ortiz & Schroeder, IJNME 47, 2000",
        .parameters = "E [Pa], nu [-], h [m]: membrane stiffness E h/(1-nu^2) [N/m]; one-point quadrature",
-       .make = make_subdivision_membrane_term},
+       .make = make_subdivision_membrane_term,
+       .control_net = true},
       {.id = "BHW94",
        .name = "Breen et al. thread bending, circle through three grid nodes, linear moment law",
        .kind = ModelKind::Bending,

@@ -73,6 +73,9 @@ struct ModelInfo {
   bool small_deflection = false;
   /// Its factory accepts only a planar rest mesh (a constant Hessian, or w measured from the rest plane).
   bool flat_rest_only = false;
+  /// Its unknowns are the control net of a subdivision surface, and the surface it describes is the net's limit
+  /// surface (COS00, COS00-membrane): scene outputs and measurements (the Cusick metrics) use that surface.
+  bool control_net = false;
   /// Bending models: the meshes on which it converges to the continuum (docs/models.md).
   MeshConsistency consistency = MeshConsistency::CalibratedLattices;
   /// Calibrated models: where their constant is exact (asserted by the study: the cylinder error must fall there).

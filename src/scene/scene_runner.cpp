@@ -16,6 +16,7 @@
 #include <bendlab/mesh/vtk_writer.hpp>
 #include <bendlab/energies/external/obstacle.hpp>
 #include <bendlab/energies/registry.hpp>
+#include <bendlab/energies/shell/loop_patch.hpp>
 #include <bendlab/scene/drape_metrics.hpp>
 #include <bendlab/scene/output_directory.hpp>
 #include <bendlab/scene/scene_builder.hpp>
@@ -92,11 +93,31 @@ Eigen::VectorXd energy_density(const TermBase& term, const Eigen::VectorXd& x, c
   return density;
 }
 
+// Whether the scene's unknowns are a subdivision control net (a model with ModelInfo::control_net).
+bool has_control_net(const Scene& scene) {
+  return std::ranges::any_of(scene.energies, [](const EnergySpec& e) { return find_model(e.model).control_net; });
+}
+
+// The surface the positions describe: themselves, or for a control net (has_control_net) its limit surface, each
+// vertex at its Loop limit position (loop_vertex_limit_position; the weights depend on the connectivity only).
+Positions surface_positions(const Scene& scene, const BuiltScene& b, const Positions& net) {
+  if (!has_control_net(scene)) return net;
+  Positions limit = Positions::Zero(net.rows(), 3);
+  for (int v = 0; v < net.rows(); ++v) {
+    const LimitPositionWeights w = loop_vertex_limit_position(b.rest, b.topology, v);
+    for (std::size_t k = 0; k < w.vertices.size(); ++k) limit.row(v) += w.weights[k] * net.row(w.vertices[k]);
+  }
+  return limit;
+}
+
 void write_state(const std::string& dir, const BuiltScene& b, const Scene& scene, const Eigen::VectorXd& x,
                  const Eigen::VectorXd& residual) {
   const int num_vertices = b.rest.num_vertices();
-  const TriangleMesh mesh{as_positions(x, num_vertices), b.rest.F};
+  // A control net's run writes its limit surface as the result, the net beside it.
+  const Positions net = as_positions(x, num_vertices);
+  const TriangleMesh mesh{surface_positions(scene, b, net), b.rest.F};
   if (scene.outputs.obj) write_obj(dir + "final.obj", mesh);
+  if (scene.outputs.obj && has_control_net(scene)) write_obj(dir + "final_control_net.obj", {net, b.rest.F});
   if (!scene.outputs.vtk) return;
   VtkFields fields;
   const Eigen::VectorXd area = barycentric_areas(b.rest);
@@ -108,7 +129,7 @@ void write_state(const std::string& dir, const BuiltScene& b, const Scene& scene
   Eigen::VectorXd fixed = Eigen::VectorXd::Zero(b.rest.num_vertices());
   for (int v : b.fixed_vertices) fixed[v] = 1.0;
   fields.vertex_scalars.emplace_back("fixed", fixed);
-  fields.vertex_vectors.emplace_back("displacement_m", as_positions(x, num_vertices) - b.rest.V);
+  fields.vertex_vectors.emplace_back("displacement_m", mesh.V - surface_positions(scene, b, b.rest.V));
   fields.vertex_vectors.emplace_back("residual_force_N", as_positions(residual, num_vertices));
   const DofLayout& layout = b.objective.layout();
   if (layout.num_scalars > 0) {
@@ -121,20 +142,23 @@ void write_state(const std::string& dir, const BuiltScene& b, const Scene& scene
   write_vtk(dir + "final.vtk", mesh, fields);
 }
 
-nlohmann::json cusick_metrics(const CusickSpec& c, const BuiltScene& b, const Eigen::VectorXd& x) {
-  const TriangleMesh mesh{as_positions(x, b.rest.num_vertices()), b.rest.F};
-  const Eigen::VectorXd areas = face_areas(b.rest);
+// The Cusick metrics of the surface `mesh` (final positions) over the rest surface `rest` (same connectivity);
+// the faces on the support disk are those whose rest vertices `held` (the unknowns at rest: for a control net,
+// the net, which the supports hold) lie on it.
+nlohmann::json cusick_metrics(const CusickSpec& c, const TriangleMesh& rest, const Positions& held,
+                              const MeshTopology& topology, const TriangleMesh& mesh) {
+  const Eigen::VectorXd areas = face_areas(rest);
   double disk_area = 0.0;
-  for (int f = 0; f < b.rest.num_faces(); ++f) {
+  for (int f = 0; f < rest.num_faces(); ++f) {
     bool inside = true;
     for (int i = 0; i < 3; ++i)
-      inside = inside && (b.rest.V.row(b.rest.F(f, i)).head<2>().transpose() - c.center).norm() <= c.support_radius + 1e-9;
+      inside = inside && (held.row(rest.F(f, i)).head<2>().transpose() - c.center).norm() <= c.support_radius + 1e-9;
     if (inside) disk_area += areas[f];
   }
-  const double specimen_area = projected_area(b.rest), shadow_area = projected_area(mesh);
-  if (b.topology.boundary_loops.empty()) throw ParameterError("outputs.cusick: the mesh has no boundary (rim)");
-  const auto& loops = b.topology.boundary_loops;
-  const std::vector<int>& rim = loops[outer_boundary_loop(b.rest.V, loops, c.center)];
+  const double specimen_area = projected_area(rest), shadow_area = projected_area(mesh);
+  if (topology.boundary_loops.empty()) throw ParameterError("outputs.cusick: the mesh has no boundary (rim)");
+  const auto& loops = topology.boundary_loops;
+  const std::vector<int>& rim = loops[outer_boundary_loop(rest.V, loops, c.center)];
   const Eigen::VectorXd profile = rim_radius_profile(mesh.V, rim, c.center);
   return {{"drape_coefficient", drape_coefficient(shadow_area, disk_area, specimen_area)},
           {"nodes", count_nodes(profile)},
@@ -227,7 +251,9 @@ nlohmann::json run_into(const Scene& scene, const std::string& dir, std::ostream
   const std::unique_ptr<BuiltScene> built = build_scene(scene);
   const BuiltScene& b = *built;
   check_before_solve(scene, b);
-  if (scene.outputs.obj) write_obj(dir + "rest.obj", b.rest);
+  // The rest surface (a control net's limit surface, the net beside it: rest.obj and final.obj are one pair).
+  if (scene.outputs.obj) write_obj(dir + "rest.obj", {surface_positions(scene, b, b.rest.V), b.rest.F});
+  if (scene.outputs.obj && has_control_net(scene)) write_obj(dir + "rest_control_net.obj", b.rest);
 
   // E h/D·ℓ² (ℓ the mean rest edge): the dimensionless stiffness ratio that makes cloth stiff:
   // membrane over bending stiffness has units 1/m², and the mesh's edge length makes it a pure number.
@@ -454,7 +480,10 @@ nlohmann::json run_into(const Scene& scene, const std::string& dir, std::ostream
   result["energies_J"] = energies;
   result["residual_force_norm_N"] = g.norm();
   result["terms"] = term_costs(b.objective, x);
-  if (scene.outputs.cusick) result["cusick"] = cusick_metrics(*scene.outputs.cusick, b, x);
+  if (scene.outputs.cusick)  // of the surface: a control net's limit surface (surface_positions)
+    result["cusick"] = cusick_metrics(*scene.outputs.cusick, {surface_positions(scene, b, b.rest.V), b.rest.F},
+                                      b.rest.V, b.topology,
+                                      {surface_positions(scene, b, as_positions(x, b.rest.num_vertices())), b.rest.F});
   result["status"] = status;
   if (!message.empty()) result["message"] = message;
   result["usable"] = usable;

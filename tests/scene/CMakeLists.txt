@@ -6,6 +6,7 @@ bendlab_add_test_binary(test_scene
   shell_course.cpp
   supports.cpp
   nested.cpp
+  limit_surface.cpp
   faults.cpp
 )
 target_link_libraries(test_scene PRIVATE bendlab_scene)
