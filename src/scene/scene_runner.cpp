@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <ostream>
+
+#include <Eigen/SparseCore>
 
 #include <bendlab/common/error.hpp>
 #include <bendlab/common/richardson.hpp>
@@ -93,31 +96,40 @@ Eigen::VectorXd energy_density(const TermBase& term, const Eigen::VectorXd& x, c
   return density;
 }
 
-// Whether the scene's unknowns are a subdivision control net (a model with ModelInfo::control_net).
-bool has_control_net(const Scene& scene) {
-  return std::ranges::any_of(scene.energies, [](const EnergySpec& e) { return find_model(e.model).control_net; });
-}
-
-// The surface the positions describe: themselves, or for a control net (has_control_net) its limit surface, each
-// vertex at its Loop limit position (loop_vertex_limit_position; the weights depend on the connectivity only).
-Positions surface_positions(const Scene& scene, const BuiltScene& b, const Positions& net) {
-  if (!has_control_net(scene)) return net;
-  Positions limit = Positions::Zero(net.rows(), 3);
-  for (int v = 0; v < net.rows(); ++v) {
-    const LimitPositionWeights w = loop_vertex_limit_position(b.rest, b.topology, v);
-    for (std::size_t k = 0; k < w.vertices.size(); ++k) limit.row(v) += w.weights[k] * net.row(w.vertices[k]);
+// The surface the vertex positions describe: the positions themselves, or — when the scene's unknowns are a
+// subdivision control net (a model with ModelInfo::control_net) — the net's limit surface, each vertex at its
+// Loop limit position (loop_vertex_limit_position). The limit weights depend on the connectivity only, so they
+// are found once per run, as one sparse matrix.
+class OutputSurface {
+ public:
+  OutputSurface(const Scene& scene, const BuiltScene& b) {
+    if (std::ranges::none_of(scene.energies, [](const EnergySpec& e) { return find_model(e.model).control_net; }))
+      return;
+    std::vector<Eigen::Triplet<double>> weights;
+    for (int v = 0; v < b.rest.num_vertices(); ++v) {
+      const LimitPositionWeights w = loop_vertex_limit_position(b.rest, b.topology, v);
+      for (std::size_t k = 0; k < w.vertices.size(); ++k) weights.emplace_back(v, w.vertices[k], w.weights[k]);
+    }
+    limit_.emplace(b.rest.num_vertices(), b.rest.num_vertices());
+    limit_->setFromTriplets(weights.begin(), weights.end());
   }
-  return limit;
-}
+  bool is_control_net() const { return limit_.has_value(); }
+  Positions operator()(const Positions& net) const { return limit_ ? Positions(*limit_ * net) : net; }
 
-void write_state(const std::string& dir, const BuiltScene& b, const Scene& scene, const Eigen::VectorXd& x,
+ private:
+  std::optional<Eigen::SparseMatrix<double>> limit_;
+};
+
+// final.obj and final.vtk of the state x, whose surface (OutputSurface) is `surface` over the rest surface
+// `rest_surface`; a control net's run writes its limit surface as the result, the net beside it.
+void write_state(const std::string& dir, const BuiltScene& b, const Scene& scene, const OutputSurface& output,
+                 const Positions& rest_surface, const Positions& surface, const Eigen::VectorXd& x,
                  const Eigen::VectorXd& residual) {
   const int num_vertices = b.rest.num_vertices();
-  // A control net's run writes its limit surface as the result, the net beside it.
-  const Positions net = as_positions(x, num_vertices);
-  const TriangleMesh mesh{surface_positions(scene, b, net), b.rest.F};
+  const TriangleMesh mesh{surface, b.rest.F};
   if (scene.outputs.obj) write_obj(dir + "final.obj", mesh);
-  if (scene.outputs.obj && has_control_net(scene)) write_obj(dir + "final_control_net.obj", {net, b.rest.F});
+  if (scene.outputs.obj && output.is_control_net())
+    write_obj(dir + "final_control_net.obj", {as_positions(x, num_vertices), b.rest.F});
   if (!scene.outputs.vtk) return;
   VtkFields fields;
   const Eigen::VectorXd area = barycentric_areas(b.rest);
@@ -129,7 +141,7 @@ void write_state(const std::string& dir, const BuiltScene& b, const Scene& scene
   Eigen::VectorXd fixed = Eigen::VectorXd::Zero(b.rest.num_vertices());
   for (int v : b.fixed_vertices) fixed[v] = 1.0;
   fields.vertex_scalars.emplace_back("fixed", fixed);
-  fields.vertex_vectors.emplace_back("displacement_m", mesh.V - surface_positions(scene, b, b.rest.V));
+  fields.vertex_vectors.emplace_back("displacement_m", mesh.V - rest_surface);
   fields.vertex_vectors.emplace_back("residual_force_N", as_positions(residual, num_vertices));
   const DofLayout& layout = b.objective.layout();
   if (layout.num_scalars > 0) {
@@ -252,8 +264,10 @@ nlohmann::json run_into(const Scene& scene, const std::string& dir, std::ostream
   const BuiltScene& b = *built;
   check_before_solve(scene, b);
   // The rest surface (a control net's limit surface, the net beside it: rest.obj and final.obj are one pair).
-  if (scene.outputs.obj) write_obj(dir + "rest.obj", {surface_positions(scene, b, b.rest.V), b.rest.F});
-  if (scene.outputs.obj && has_control_net(scene)) write_obj(dir + "rest_control_net.obj", b.rest);
+  const OutputSurface output(scene, b);
+  const Positions rest_surface = output(b.rest.V);
+  if (scene.outputs.obj) write_obj(dir + "rest.obj", {rest_surface, b.rest.F});
+  if (scene.outputs.obj && output.is_control_net()) write_obj(dir + "rest_control_net.obj", b.rest);
 
   // E h/D·ℓ² (ℓ the mean rest edge): the dimensionless stiffness ratio that makes cloth stiff:
   // membrane over bending stiffness has units 1/m², and the mesh's edge length makes it a pure number.
@@ -468,7 +482,8 @@ nlohmann::json run_into(const Scene& scene, const std::string& dir, std::ostream
   Eigen::VectorXd g;
   total.gradient(x, g);
   for (int d : b.dofs.fixed_dofs()) g[d] = 0.0;  // reactions at supports are not residual forces
-  write_state(dir, b, scene, x, -g);
+  const Positions surface = output(as_positions(x, b.rest.num_vertices()));
+  write_state(dir, b, scene, output, rest_surface, surface, x, -g);
   const std::vector<double> values = b.objective.term_values(x);
   nlohmann::json energies;
   for (std::size_t k = 0; k < values.size(); ++k) {
@@ -480,10 +495,9 @@ nlohmann::json run_into(const Scene& scene, const std::string& dir, std::ostream
   result["energies_J"] = energies;
   result["residual_force_norm_N"] = g.norm();
   result["terms"] = term_costs(b.objective, x);
-  if (scene.outputs.cusick)  // of the surface: a control net's limit surface (surface_positions)
-    result["cusick"] = cusick_metrics(*scene.outputs.cusick, {surface_positions(scene, b, b.rest.V), b.rest.F},
-                                      b.rest.V, b.topology,
-                                      {surface_positions(scene, b, as_positions(x, b.rest.num_vertices())), b.rest.F});
+  if (scene.outputs.cusick)  // of the surface: a control net's limit surface (OutputSurface)
+    result["cusick"] =
+        cusick_metrics(*scene.outputs.cusick, {rest_surface, b.rest.F}, b.rest.V, b.topology, {surface, b.rest.F});
   result["status"] = status;
   if (!message.empty()) result["message"] = message;
   result["usable"] = usable;
@@ -555,8 +569,8 @@ nlohmann::json run_nested(const Scene& scene, const std::string& dir, std::ostre
         << (last ? " (the scene's)" : "") << (k > 0 ? ", from the previous drape with the whole load" : "") << "\n";
     nlohmann::json r = run_into(level, level_dir, log, t0);
     const bool converged = r.at("status") == to_string(SolverStatus::Converged);
+    levels.push_back(level_summary(r, last ? "." : detail::concat("nested/level", k)));
     if (last || !converged) {
-      levels.push_back(level_summary(r, last ? "." : detail::concat("nested/level", k)));
       r["nested"] = levels;
       if (!converged && !last)
         r["message"] = detail::concat("nested level ", k, " (", level_dir, ") ended ", r.at("status").get<std::string>(),
@@ -572,7 +586,6 @@ nlohmann::json run_nested(const Scene& scene, const std::string& dir, std::ostre
       write_text_file(dir + "result.json", r.dump(2) + "\n");
       return r;
     }
-    levels.push_back(level_summary(r, detail::concat("nested/level", k)));
     previous = level_dir;
   }
   return {};  // not reached: the last level returns
