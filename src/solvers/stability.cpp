@@ -108,27 +108,32 @@ StabilityReport check_stability(const EnergyFunction& energy, const DofMap& dofs
     report.success = true;
     report.saddle = report.eigenvalues.front() < -o.saddle_tolerance * s;
   } else {
-    // The decision first, by one Cholesky factorization: H + τ s I is positive definite exactly when
-    // λ_min > −τ s (τ = saddle_tolerance), i.e. when the state is no saddle. The eigenvalues then come from
-    // shift-invert Lanczos about σ = −shift·s — with the Cholesky factor at a minimum, the LU one at a saddle.
+    // The decision by Cholesky factorizations: H + τ s I is positive definite exactly when λ_min > −τ s
+    // (τ = saddle_tolerance), i.e. when the state is no saddle. The factor of H − σI (σ = −shift·s) that
+    // shift-invert Lanczos uses decides it too when it exists and σ ≥ −τ s (λ_min > σ): at a minimum, the common
+    // case, one factorization serves both. The eigenvalues come from that factor at a minimum, from the LU
+    // operator at a saddle.
     report.method = "spectra-shift-invert";
-    CholeskyShiftSolve inertia(hf);
-    inertia.set_shift(-o.saddle_tolerance * s);
-    report.saddle = !inertia.factorized();
     report.success = true;
     const double sigma = -o.shift * s;
-    bool resolved = false, tried = false;
-    if (!report.saddle) {
-      CholeskyShiftSolve cholesky(hf);
-      cholesky.set_shift(sigma);
-      tried = cholesky.factorized();
+    CholeskyShiftSolve cholesky(hf);
+    cholesky.set_shift(sigma);
+    if (cholesky.factorized() && o.shift <= o.saddle_tolerance) {
+      report.saddle = false;
+    } else {
+      CholeskyShiftSolve inertia(hf);
+      inertia.set_shift(-o.saddle_tolerance * s);
+      report.saddle = !inertia.factorized();
+    }
+    bool resolved = false;
+    const bool tried = !report.saddle && cholesky.factorized();
+    if (tried) {
       // At a minimum the eigenvalues are only reported, so Lanczos gets a budget: 100 restarts, about 1600
       // solves (the 16-cell director drape of docs/scenes.md, 30 k DOFs: λ_min = 2.4e-6 J/m² in 14 s; about
       // σ = −1e-6·s the same check ran 21 min and failed). Modes crowded within round-off of zero (a mesh with a
       // near-exact symmetry) are not separated by any shift; then the decision stands without the values.
-      resolved = tried && eigenpairs_nearest(cholesky, k, n, sigma, 100, o.eigenvectors, report);
-    }
-    if (!tried) {  // a saddle (its unstable modes are wanted), or an eigenvalue between −τ s and σ: the LU operator
+      resolved = eigenpairs_nearest(cholesky, k, n, sigma, 100, o.eigenvectors, report);
+    } else {  // a saddle (its unstable modes are wanted), or an eigenvalue between −τ s and σ: the LU operator
       Spectra::SparseSymShiftSolve<double> lu(hf);
       resolved = eigenpairs_nearest(lu, k, n, sigma, report.saddle ? 1000 : 100, o.eigenvectors, report);
     }
